@@ -324,14 +324,14 @@ class Batch:
     # -- the words ---------------------------------------------------------
     def move_to(self, positions) -> None:
         """MOVE-TO ( JX JY JZ -- ): place every arm, then EVAL and TRACES."""
-        positions = _joints(positions, "positions")
+        positions = _joints(positions, "positions", n=self.n)
         self._pos[...] = _wrap(np.broadcast_to(positions, (self.n, 3))).T
         self.eval()
         self.traces()
 
     def set_goal(self, goals) -> None:
         """!GOAL ( GX GY GZ -- ): no EVAL, as in the listing."""
-        goals = _joints(goals, "goals")
+        goals = _joints(goals, "goals", n=self.n)
         self._goal[...] = _wrap(np.broadcast_to(goals, (self.n, 3))).T
 
     def zero_net(self) -> None:
@@ -697,10 +697,15 @@ def _uniform(values: np.ndarray) -> int | None:
     return first if (values == first).all() else None
 
 
-def _joints(values, what: str) -> np.ndarray:
+def _joints(values, what: str, joints: int = 3, n: int | None = None) -> np.ndarray:
+    """Shape (joints,) or (N, joints), N being `n` once the batch has one."""
     array = np.asarray(values, dtype=np.int64)
-    if array.ndim not in (1, 2) or array.shape[-1] != 3:
-        raise ValueError(f"{what} must have shape (3,) or (N, 3), got {array.shape}")
+    shaped = array.ndim in (1, 2) and array.shape[-1] == joints
+    if not shaped or (array.ndim == 2 and n is not None and len(array) != n):
+        rows = "N" if n is None else n
+        raise ValueError(
+            f"{what} must have shape ({joints},) or ({rows}, {joints}), got {array.shape}"
+        )
     return array
 
 

@@ -57,7 +57,9 @@ from .batch import (
     RECORDABLE,
     X_SCALE,
     Batch,
+    _batch_size,
     _cells,
+    _joints,
     _spread_packed,
     _uniform,
     c_float_exact,
@@ -252,15 +254,9 @@ class GeneralBatch(Batch):
             (config.delay if config.evaluation == "delayed" else 0, n), kind
         )
 
-    def _joint_array(self, values, what: str) -> np.ndarray:
-        """Shape (joints,) or (N, joints), wrapped to cells as Machine wraps them."""
-        joints = self.config.joints
-        array = np.asarray(values, dtype=np.int64)
-        if array.ndim not in (1, 2) or array.shape[-1] != joints:
-            raise ValueError(
-                f"{what} must have shape ({joints},) or (N, {joints}), got {array.shape}"
-            )
-        return _wrap(array)
+    def _joint_array(self, values, what: str, n: int | None = None) -> np.ndarray:
+        """Shape (joints,) or (n, joints), wrapped to cells as Machine wraps them."""
+        return _wrap(_joints(values, what, self.config.joints, n))
 
     def _init_hidden(self, kind, n: int) -> None:
         """The hidden layer's W X S Y (:mod:`asn.layers`), machines last; empty without one."""
@@ -281,7 +277,7 @@ class GeneralBatch(Batch):
 
     def move_to(self, positions) -> None:
         """MOVE-TO: place every arm at rest, then EVAL and TRACES."""
-        positions = self._joint_array(positions, "positions")
+        positions = self._joint_array(positions, "positions", self.n)
         self._pos[...] = np.broadcast_to(positions, (self.n, self.config.joints)).T
         self._vel.fill(0)
         self.eval()
@@ -289,7 +285,7 @@ class GeneralBatch(Batch):
 
     def set_goal(self, goals) -> None:
         """!GOAL: no EVAL, as in the listing."""
-        goals = self._joint_array(goals, "goals")
+        goals = self._joint_array(goals, "goals", self.n)
         self._goal[...] = np.broadcast_to(goals, (self.n, self.config.joints)).T
 
     def eval(self) -> None:
@@ -664,15 +660,6 @@ def _recording(record, every: int, total: int, n: int, joints: int, is_float: bo
         name: np.zeros(shapes.get(name, (rows, n)), _F64 if name == "distance2" else kind)
         for name in record
     }
-
-
-def _batch_size(*shapes) -> int:
-    sizes = {shape[0] for shape in shapes if len(shape) == 1}
-    if len(sizes) > 1:
-        raise ValueError(f"arguments disagree on the number of machines: {sorted(sizes)}")
-    if any(len(shape) > 1 for shape in shapes):
-        raise ValueError("arguments must be scalars or one value per machine")
-    return sizes.pop() if sizes else 1
 
 
 # -- the two-layer ASN (asn.layers): a hidden layer under the output cells ---------

@@ -1,0 +1,132 @@
+"""The general batch's shapes: how many machines its arguments make, the
+checks of MOVE-TO and !GOAL, and a store of weights broadcast to every
+machine, each against the Machine the batch's machine k must be."""
+
+import numpy as np
+import pytest
+
+from asn import Machine
+from asn.batch_general import GeneralBatch
+
+OPTIONS = {"encoder": "boxes", "boxes": 4}
+STARTS = [[10, -20, 30], [-40, 50, -60]]
+
+
+def machine(rnd, start=(0, 0, 0), goal=(0, 0, 0)):
+    m = Machine(rnd, **OPTIONS)
+    m.set_goal(*goal)
+    m.move_to(*start)
+    return m
+
+
+@pytest.mark.parametrize(
+    ("rnd", "start", "goal", "n"),
+    [
+        (7, STARTS, None, 2),  # the count from the starts
+        (7, None, STARTS, 2),  # from the goals
+        (7, STARTS[0], None, 1),  # all scalars: one machine
+        ([7, 8, 9], STARTS[0], STARTS[1], 3),
+        (7, STARTS, STARTS[::-1], 2),
+    ],
+)
+def test_the_machine_count_and_each_machine(rnd, start, goal, n):
+    b = GeneralBatch(rnd, start, goal, **OPTIONS)
+    assert len(b) == n
+    rnds = np.broadcast_to(rnd, (n,))
+    starts = np.broadcast_to(np.zeros(3, int) if start is None else start, (n, 3))
+    goals = np.broadcast_to(np.zeros(3, int) if goal is None else goal, (n, 3))
+    b.init()
+    b.steps(5)
+    for k in range(n):
+        m = machine(int(rnds[k]), tuple(starts[k]), tuple(goals[k]))
+        m.init()
+        m.steps(5)
+        assert b.position[k].tolist() == list(m.position)
+        assert b.goal[k].tolist() == list(m.goal)
+        assert (b.weights[k] == m.weights).all()
+
+
+@pytest.mark.parametrize(
+    ("rnd", "start", "goal", "message"),
+    [
+        ([1, 2, 3], STARTS, None, "disagree on the number of machines: [2, 3]"),
+        (7, STARTS, [[0, 0, 0]] * 3, "disagree on the number of machines: [2, 3]"),
+        ([[1, 2]], None, None, "scalars or one value per machine"),
+        (7, [[STARTS]], None, "start must have shape (3,) or (N, 3)"),
+        (7, [1, 2], None, "start must have shape (3,) or (N, 3), got (2,)"),
+        (7, None, [1, 2, 3, 4], "goal must have shape (3,) or (N, 3), got (4,)"),
+    ],
+)
+def test_impossible_shapes_are_refused(rnd, start, goal, message):
+    with pytest.raises(
+        ValueError,
+        match=message.replace("(", r"\(")
+        .replace(")", r"\)")
+        .replace("[", r"\[")
+        .replace("]", r"\]"),
+    ):
+        GeneralBatch(rnd, start, goal, **OPTIONS)
+
+
+@pytest.mark.parametrize("bad", [[1, 2], [[1, 2, 3]] * 3, [[[1, 2, 3]]]])
+def test_move_to_and_set_goal_refuse_a_wrong_shape_and_change_nothing(bad):
+    b = GeneralBatch([1, 2], STARTS, STARTS[::-1], **OPTIONS)
+    before = (b.position.copy(), b.goal.copy(), b.payoff.copy())
+    with pytest.raises(ValueError, match="must have shape"):
+        b.move_to(bad)
+    with pytest.raises(ValueError, match="must have shape"):
+        b.set_goal(bad)
+    after = (b.position, b.goal, b.payoff)
+    assert all((x == y).all() for x, y in zip(before, after, strict=True))
+
+
+def test_move_to_and_set_goal_wrap_as_machine():
+    b = GeneralBatch([1, 2], (0, 0, 0), **OPTIONS)
+    b.set_goal([[40000, 0, -1], [0, 65537, 0]])
+    b.move_to([[-40000, 1, 2], [3, 4, 70000]])
+    for k, (goal, start) in enumerate(
+        [((40000, 0, -1), (-40000, 1, 2)), ((0, 65537, 0), (3, 4, 70000))]
+    ):
+        m = machine(k + 1, start, goal)
+        assert b.goal[k].tolist() == list(m.goal) and b.position[k].tolist() == list(m.position)
+        assert b.payoff[k] == m.p
+    assert b.goal[0, 0] == 40000 - 65536 and b.position[1, 2] == 70000 - 65536
+
+
+def test_one_weight_matrix_goes_to_every_machine_wrapped():
+    b = GeneralBatch([1, 2, 3], STARTS[0], **OPTIONS)
+    cells, inputs = b.weights.shape[1:]
+    w = np.arange(cells * inputs).reshape(cells, inputs) * 3000 - 20000  # some past a cell
+    b.weights = w
+    m = machine(1, STARTS[0])
+    m.weights = w
+    for k in range(3):
+        assert (b.weights[k] == m.weights).all()
+    assert b.weights.max() < 32768 and (b.weights[0] != w).any()
+
+
+def test_a_weight_matrix_per_machine():
+    b = GeneralBatch([1, 2], STARTS[0], **OPTIONS)
+    cells, inputs = b.weights.shape[1:]
+    w = np.stack([np.full((cells, inputs), 5), np.full((cells, inputs), -5)])
+    b.weights = w
+    assert (b.weights == w).all()
+    with pytest.raises(ValueError):
+        b.weights = np.zeros((cells + 1, inputs))
+
+
+@pytest.mark.parametrize("options", [{}, OPTIONS])
+def test_more_rows_than_machines_is_one_line_for_either_batch(options):
+    from asn.batch import Batch
+
+    b = Batch([1, 2], STARTS, **options)
+    before = b.position.copy()
+    with pytest.raises(
+        ValueError, match=r"^positions must have shape \(3,\) or \(2, 3\), got \(3, 3\)$"
+    ):
+        b.move_to([[1, 2, 3]] * 3)
+    with pytest.raises(
+        ValueError, match=r"^goals must have shape \(3,\) or \(2, 3\), got \(1, 3\)$"
+    ):
+        b.set_goal([[1, 2, 3]])
+    assert (b.position == before).all()
