@@ -130,3 +130,106 @@ def test_more_rows_than_machines_is_one_line_for_either_batch(options):
     ):
         b.set_goal([[1, 2, 3]])
     assert (b.position == before).all()
+
+
+def test_a_chunk_below_one_is_refused():
+    with pytest.raises(ValueError, match="^chunk must be at least 1$"):
+        GeneralBatch([1, 2], STARTS, chunk=0, **OPTIONS)
+    assert len(GeneralBatch([1, 2], STARTS, chunk=1, **OPTIONS)) == 2
+
+
+@pytest.mark.parametrize(
+    ("options", "shapes"),
+    [
+        (
+            OPTIONS,
+            {
+                "eligibility": (2, 0, 12),
+                "critic_weights": (2, 0),
+                "queue": (2, 0),
+                "hidden_weights": (2, 0, 12),
+                "hidden_x": (2, 0),
+            },
+        ),
+        (
+            {**OPTIONS, "trace": 50, "critic": True, "evaluation": "delayed", "delay": 3},
+            {
+                "eligibility": (2, 3, 12),
+                "critic_weights": (2, 12),
+                "queue": (2, 3),
+                "hidden_weights": (2, 0, 12),
+                "hidden_x": (2, 0),
+            },
+        ),
+        (
+            {**OPTIONS, "evaluation": "every"},
+            {"eligibility": (2, 0, 12), "critic_weights": (2, 0), "queue": (2, 0)},
+        ),
+        (
+            {**OPTIONS, "hidden": 2},
+            {"hidden_weights": (2, 2, 12), "hidden_x": (2, 12), "weights": (2, 3, 2)},
+        ),
+    ],
+)
+def test_the_learning_and_hidden_arrays_are_there_only_when_configured(options, shapes):
+    b = GeneralBatch([1, 2], STARTS, **options)
+    for name, shape in shapes.items():
+        assert getattr(b, name).shape == shape, name
+
+
+def test_zero_net_zeroes_both_layers_and_the_learned_state():
+    options = {**OPTIONS, "trace": 50, "critic": True, "evaluation": "delayed", "delay": 2}
+    b = GeneralBatch([1, 2], STARTS, **options)
+    b.init()
+    b.steps(30)
+    layered = GeneralBatch([1, 2], STARTS, **{**OPTIONS, "hidden": 2})
+    layered.init()
+    layered.steps(30)
+    assert b.weights.any() and b.eligibility.any() and b.critic_weights.any()
+    assert layered.hidden_weights.any() and b.nsteps == 30
+    for each in (b, layered):
+        each.zero_net()
+    for name in (
+        "weights",
+        "x",
+        "s",
+        "y",
+        "eligibility",
+        "critic_weights",
+        "critic_traces",
+        "queue",
+    ):
+        assert not getattr(b, name).any(), name
+    for name in ("hidden_weights", "hidden_x", "hidden_s", "hidden_y", "weights"):
+        assert not getattr(layered, name).any(), name
+    assert b.nsteps == 0 and (b.position == np.array(b.position)).all()
+
+
+def test_move_to_leaves_the_arm_at_rest():
+    options = {**OPTIONS, "actuator": "velocity"}
+    b = GeneralBatch([1, 2], STARTS, **options)
+    b.init()
+    b.steps(10)
+    assert b.velocity.any()
+    b.move_to(STARTS[0])
+    m = Machine(1, **options)
+    m.init()
+    m.steps(10)
+    m.move_to(*STARTS[0])
+    assert not b.velocity.any() and list(m.velocity) == [0, 0, 0]
+
+
+def test_steps_records_nothing_unless_asked():
+    b = GeneralBatch([1, 2], STARTS, **OPTIONS)
+    assert b.steps(4) is None
+    out = b.steps(4, every=2)
+    assert out["payoff"].shape == (2, 2)
+
+
+def test_a_per_machine_value_must_be_one_dimensional():
+    b = GeneralBatch([1, 2], STARTS, **OPTIONS)
+    with pytest.raises(
+        ValueError, match=r"^expected a scalar or one value per machine, got \(1, 2\)$"
+    ):
+        b.c = [[1, 2]]
+    assert b.c.tolist() == [100, 100]
