@@ -272,9 +272,11 @@ def test_run_tasks_keeps_order_and_counts(how):
 def test_run_tasks_one_task_without_pool_and_none():
     assert common.run_tasks([]) == []
     assert [r["rnd"].tolist() for r in common.run_tasks(_tasks()[:1], workers=4)] == [[0, 2]]
-    assert common._workers(3) == 3 and common._workers(None) >= 1
+    from asn.census.runners import worker_count
+
+    assert worker_count(3) == 3 and worker_count(None) >= 1
     with pytest.raises(ValueError, match="workers must be at least 1"):
-        common._workers(0)
+        worker_count(0)
 
 
 def test_task_run():
@@ -567,7 +569,9 @@ def test_goal_progress_counts_every_network_s_machine_steps():
 
 def test_workers_default_to_the_cores_this_process_may_use():
     import os
-    assert common._workers(None) == len(os.sched_getaffinity(0))
+
+    from asn.census.runners import worker_count
+    assert worker_count(None) == len(os.sched_getaffinity(0))
 
 
 def test_make_batch_defaults_are_appendix_a():
@@ -640,7 +644,8 @@ def test_default_workers(affinity, cpu_count, want, monkeypatch):
     else:
         monkeypatch.setattr(os, "sched_getaffinity", lambda pid: affinity.get(pid, {0, 1, 2, 3}))
     monkeypatch.setattr(os, "cpu_count", lambda: cpu_count)
-    assert common._workers(None) == want
+    from asn.census.runners import worker_count
+    assert worker_count(None) == want
 
 
 def test_sessions_record_no_curve_unless_asked():

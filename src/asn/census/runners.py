@@ -13,6 +13,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from typing import Any
 
 import numpy as np
 
@@ -121,8 +122,38 @@ def _run_tasks(
     progress: ProgressFunction | None,
 ) -> list[dict]:
     """Run (session, rnds) tasks; results in the order of the tasks."""
-    total = sum(len(rnds) * session.steps_per_run() for session, rnds in tasks)
-    done = 0
+    costs = [len(rnds) * session.steps_per_run() for session, rnds in tasks]
+    return execute(_run_task, tasks, costs, executor, workers, progress, here=_run_task_telling)
+
+
+def _run_task(task: Task) -> dict:
+    session, rnds = task
+    return run_session(rnds, session)
+
+
+def _run_task_telling(task: Task, tell: Callable[[int], None]) -> dict:
+    session, rnds = task
+    return run_session(rnds, session, tell)
+
+
+def execute(
+    function: Callable[[Any], dict],
+    tasks: Sequence,
+    costs: Sequence[int],
+    executor: Executor | None = None,
+    workers: int | None = None,
+    progress: ProgressFunction | None = None,
+    *,
+    here: Callable[[Any, Callable[[int], None]], dict] | None = None,
+) -> list[dict]:
+    """`function(task)` for each task, results in the order of `tasks`.
+
+    On `executor` if given; else on a process pool of `workers` processes
+    (default: every core), or in this process with one worker or one task,
+    through `here(task, tell)` where given (it tells its own progress).
+    `progress(done, total)` counts the tasks' `costs` as they end.
+    """
+    total, done = sum(costs), 0
 
     def tell(steps: int) -> None:
         nonlocal done
@@ -130,33 +161,41 @@ def _run_tasks(
         if progress is not None:
             progress(done, total)
 
-    workers = _workers(workers)
-    if executor is None and (workers == 1 or len(tasks) == 1):
-        return [run_session(rnds, session, tell) for session, rnds in tasks]
+    workers = worker_count(workers)
+    if executor is None and (workers == 1 or len(tasks) <= 1):
+        return [
+            _here(function, here, task, cost, tell) for task, cost in zip(tasks, costs, strict=True)
+        ]
     if executor is not None:
-        return _on(executor, tasks, tell)
+        return _on(executor, function, tasks, costs, tell)
     pool = ProcessPoolExecutor(max_workers=min(workers, len(tasks)))
     try:
-        return _on(pool, tasks, tell)
+        return _on(pool, function, tasks, costs, tell)
     finally:
         pool.shutdown(cancel_futures=True)
 
 
-def _on(executor: Executor, tasks: list[Task], tell: Callable[[int], None]) -> list[dict]:
-    """The tasks' results from `executor`, progress told as each chunk ends."""
-    futures = {
-        executor.submit(run_session, rnds, session): i for i, (session, rnds) in enumerate(tasks)
-    }
+def _here(function, here, task, cost: int, tell: Callable[[int], None]) -> dict:
+    if here is not None:
+        return here(task, tell)
+    result = function(task)
+    tell(cost)
+    return result
+
+
+def _on(executor: Executor, function, tasks: Sequence, costs: Sequence[int], tell) -> list[dict]:
+    """The tasks' results from `executor`, progress told as each task ends."""
+    futures = {executor.submit(function, task): i for i, task in enumerate(tasks)}
     results: list = [None] * len(tasks)
     for future in as_completed(futures):
         i = futures[future]
         results[i] = future.result()
-        session, rnds = tasks[i]
-        tell(len(rnds) * session.steps_per_run())
+        tell(costs[i])
     return results
 
 
-def _workers(workers: int | None) -> int:
+def worker_count(workers: int | None) -> int:
+    """`workers`, or every core this process may use when None; at least 1."""
     if workers is None:
         return max(
             1,

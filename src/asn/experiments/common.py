@@ -21,9 +21,8 @@ every machine's run depends only on its own RND state.
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable, Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Any
 
@@ -31,6 +30,7 @@ import numpy as np
 
 from ..batch import Batch
 from ..census import APPENDIX_A, Session, frozen_runs, learn, period, spread_states
+from ..census.runners import execute
 from ..config import Config
 from ..fixedpoint import N_STATES
 
@@ -205,56 +205,12 @@ def run_tasks(
     (default: every core), or here with one worker or one task.
     `progress(done, total)` counts machine-steps as tasks end.
     """
-    total = sum(len(t.rnds) * t.steps for t in tasks)
-    done = 0
-
-    def tell(task: Task) -> None:
-        nonlocal done
-        done += len(task.rnds) * task.steps
-        if progress is not None:
-            progress(done, total)
-
-    workers = _workers(workers)
-    if executor is None and (workers == 1 or len(tasks) <= 1):
-        results = []
-        for task in tasks:
-            results.append(task.run())
-            tell(task)
-        return results
-    if executor is not None:
-        return _on(executor, tasks, tell)
-    pool = ProcessPoolExecutor(max_workers=min(workers, len(tasks)))
-    try:
-        return _on(pool, tasks, tell)
-    finally:
-        pool.shutdown(cancel_futures=True)
-
-
-def _on(executor: Executor, tasks: Sequence[Task], tell) -> list[dict]:
-    futures = {executor.submit(_run_task, task): i for i, task in enumerate(tasks)}
-    results: list = [None] * len(tasks)
-    for future in as_completed(futures):
-        i = futures[future]
-        results[i] = future.result()
-        tell(tasks[i])
-    return results
+    costs = [len(task.rnds) * task.steps for task in tasks]
+    return execute(_run_task, tasks, costs, executor, workers, progress)
 
 
 def _run_task(task: Task) -> dict:
     return task.run()
-
-
-def _workers(workers: int | None) -> int:
-    if workers is None:
-        return max(
-            1,
-            len(os.sched_getaffinity(0))
-            if hasattr(os, "sched_getaffinity")
-            else (os.cpu_count() or 1),
-        )
-    if workers < 1:
-        raise ValueError("workers must be at least 1")
-    return workers
 
 
 def merge(pieces: Sequence[dict]) -> dict:
