@@ -537,7 +537,7 @@ class _Lane:
             self.learn_net()
             self.traces()
             if every and t % every == 0:
-                self._record(out, t // every - 1, lo, hi)
+                record_row(self, out, t // every - 1, lo, hi)
 
     def sense(self) -> None:
         """SENSE (block 313): `p -100 75 */ 25 + CLAMP`, `p 100 75 */ 25 + CLAMP`.
@@ -642,36 +642,20 @@ class _Lane:
         np.multiply(self.sgn[:, None, :], v, out=self.delta)
         np.add(self.w, self.delta, out=self.w)
         if self.r.min() <= -328 or self.r.max() >= 328:
-            self._self_negative(u, v)
-
-    def _self_negative(self, u, v) -> None:
-        """The -32768 case of :meth:`update_ws`: add 2 V_i where it occurs."""
-        hit = u == -32768
-        if hit.any():
-            fix = (self.sgn < 0)[:, None, :] & hit[None, :, :]
-            self.w[fix] += (2 * np.broadcast_to(v, self.w.shape)[fix]).astype(_I16)
+            self_negative(self.w, self.sgn, u, v)
 
     def traces(self) -> None:
         """TRACES (block 308): POLD = P."""
         np.copyto(self.pold, self.p)
 
-    def _record(self, out, row: int, lo: int, hi: int) -> None:
-        for name, array in out.items():
-            if name == "position":
-                array[row, lo:hi] = self.pos.T
-            elif name == "payoff":
-                array[row, lo:hi] = self.p
-            elif name == "reinforcement":
-                array[row, lo:hi] = self.r
-            else:
-                error = self.pos.astype(np.int64) - self.goal
-                array[row, lo:hi] = (error * error).sum(axis=0)
-
 
 # -- helpers ------------------------------------------------------------------
 
 
-def _recording(record, every: int, total: int, n: int):
+def _recording(record, every: int, total: int, n: int, joints: int = 3, is_float: bool = False):
+    """The arrays STEPS fills every `every` steps (None without `every`): the
+    positions (rows, n, joints), "distance2" in float64, the rest in cells
+    (float64 with ``is_float``)."""
     if not every:
         return None
     if every < 0:
@@ -680,15 +664,36 @@ def _recording(record, every: int, total: int, n: int):
     if unknown:
         raise ValueError(f"cannot record {sorted(unknown)}; choose from {RECORDABLE}")
     rows = total // every
-    out = {}
-    for name in record:
+    kind = np.float64 if is_float else _I16
+    shapes = {"position": (rows, n, joints)}
+    return {
+        name: np.zeros(shapes.get(name, (rows, n)), np.float64 if name == "distance2" else kind)
+        for name in record
+    }
+
+
+def record_row(lane, out, row: int, lo: int, hi: int) -> None:
+    """Row `row` of the recording, for a lane's machines lo..hi: its pos, p, r
+    and the squared distance (exact in float64: cells square below 2**53)."""
+    for name, array in out.items():
         if name == "position":
-            out[name] = np.zeros((rows, n, 3), _I16)
-        elif name == "distance2":
-            out[name] = np.zeros((rows, n), np.float64)
+            array[row, lo:hi] = lane.pos.T
+        elif name == "payoff":
+            array[row, lo:hi] = lane.p
+        elif name == "reinforcement":
+            array[row, lo:hi] = lane.r
         else:
-            out[name] = np.zeros((rows, n), _I16)
-    return out
+            error = lane.pos.astype(np.float64) - lane.goal
+            array[row, lo:hi] = (error * error).sum(axis=0)
+
+
+def self_negative(w: np.ndarray, sgn: np.ndarray, u: np.ndarray, v: np.ndarray) -> None:
+    """UPDATE-WS's -32768 case: where `x R *` (u) is -32768 it is its own
+    negative, so `Y *` leaves it for a cell with Y -1: add 2 V_i there."""
+    hit = u == -32768
+    if hit.any():
+        fix = (sgn < 0)[:, None, :] & hit[None, :, :]
+        w[fix] += (2 * np.broadcast_to(v, w.shape)[fix]).astype(_I16)
 
 
 def _uniform(values: np.ndarray) -> int | None:

@@ -54,17 +54,19 @@ from .batch import (
     CHUNK,
     DRAWS,
     N_STATES,
-    RECORDABLE,
     X_SCALE,
     Batch,
     _batch_size,
     _cells,
     _joints,
+    _recording,
     _spread_packed,
     _uniform,
     c_float_exact,
     exactness,
     gauss_table,
+    record_row,
+    self_negative,
     star_slash,
 )
 from .config import Config
@@ -419,7 +421,7 @@ class _Lane(_Arrays):
             if self.reading:
                 np.copyto(self.pold, self.p)  # TRACES
             if every and t % every == 0:
-                _record(self, out, t // every - 1, lo, hi)
+                record_row(self, out, t // every - 1, lo, hi)
 
     def sense(self) -> None:
         """SENSE: the position's inputs, then the velocity's (the goal's are set)."""
@@ -540,12 +542,8 @@ class _Lane(_Arrays):
             star_slash(u, self.c, 10000, out=v)
         np.multiply(self.sgn[:, None, :], v, out=self.delta)
         self.w += self.delta
-        if self.r.min() > -328 and self.r.max() < 328:
-            return  # |x R| < 32768: no wrap
-        hit = u == -32768  # its own negative
-        if hit.any():
-            fix = (self.sgn < 0)[:, None, :] & hit[None, :, :]
-            self.w[fix] += (2 * np.broadcast_to(v, self.w.shape)[fix]).astype(_I16)
+        if self.r.min() <= -328 or self.r.max() >= 328:  # else |x R| < 32768: no wrap
+            self_negative(self.w, self.sgn, u, v)
 
 
 # -- float arithmetic ---------------------------------------------------------------
@@ -593,7 +591,7 @@ class _FloatLane(_Arrays):
             if reading:
                 self.pold = self.p  # TRACES
             if every and t % every == 0:
-                _record(self, out, t // every - 1, lo, hi)
+                record_row(self, out, t // every - 1, lo, hi)
 
     def _learn_net(self, reading: bool) -> None:
         """REINF and UPDATE-WS (asn.evaluation's with its options)."""
@@ -630,36 +628,6 @@ def _sum_in_order(rows: np.ndarray) -> np.ndarray:
     for row in rows[1:]:
         total = total + row
     return total
-
-
-def _record(lane, out, row: int, lo: int, hi: int) -> None:
-    for name, array in out.items():
-        if name == "position":
-            array[row, lo:hi] = lane.pos.T
-        elif name == "payoff":
-            array[row, lo:hi] = lane.p
-        elif name == "reinforcement":
-            array[row, lo:hi] = lane.r
-        else:
-            error = lane.pos.astype(_F64) - lane.goal
-            array[row, lo:hi] = (error * error).sum(axis=0)
-
-
-def _recording(record, every: int, total: int, n: int, joints: int, is_float: bool):
-    if not every:
-        return None
-    if every < 0:
-        raise ValueError("every must be positive")
-    unknown = set(record) - set(RECORDABLE)
-    if unknown:
-        raise ValueError(f"cannot record {sorted(unknown)}; choose from {RECORDABLE}")
-    rows = total // every
-    kind = _F64 if is_float else _I16
-    shapes = {"position": (rows, n, joints)}
-    return {
-        name: np.zeros(shapes.get(name, (rows, n)), _F64 if name == "distance2" else kind)
-        for name in record
-    }
 
 
 # -- the two-layer ASN (asn.layers): a hidden layer under the output cells ---------
@@ -783,7 +751,7 @@ class _FloatHiddenLane(_FloatLane):
             self.w = self.w + self.x[None, :, :] * self.y[:, None, :] * self.r * self.rate
             self.pold = self.p  # TRACES
             if every and t % every == 0:
-                _record(self, out, t // every - 1, lo, hi)
+                record_row(self, out, t // every - 1, lo, hi)
 
     def _layer(self, w, x) -> tuple[np.ndarray, np.ndarray]:
         """S = sum_i w_ji x_i in index order, and S + the noise (RND moved)."""
