@@ -11,6 +11,7 @@ from asn.commands import experiment
 from asn.commands.experiments import actuator as actuator_command
 from asn.commands.experiments import arithmetic as arithmetic_command
 from asn.commands.experiments import common as command_common
+from asn.commands.experiments import critic as critic_command
 from asn.commands.experiments import goal as goal_command
 from asn.commands.experiments import representation as representation_command
 from asn.commands.parser import Parser
@@ -150,7 +151,8 @@ def test_the_job_gets_count_chunk_and_workers(monkeypatch, capsys):
 # -- the figures, from a hand-made document -----------------------------------------------
 
 def _names(name):
-    return {key: name for key in ("mode", "actuator", "arithmetic", "encoder", "network")}
+    return {key: name for key in ("mode", "actuator", "arithmetic", "encoder", "network",
+                                  "condition")}
 
 
 def _document():
@@ -212,6 +214,7 @@ def test_frozen_figure():
     (actuator_command, ["actuator-curves.png", "actuator-frozen.png"]),
     (arithmetic_command, ["arithmetic-curves.png", "arithmetic-frozen.png"]),
     (representation_command, ["representation-curves.png", "representation-frozen.png"]),
+    (critic_command, ["critic-curves.png", "critic-frozen.png"]),
     (goal_command, ["goal-distance.png"]),
 ])
 def test_figure_names_and_titles(module, names):

@@ -6,7 +6,7 @@ import argparse
 
 from ...experiments import actuator
 from .common import add_arguments as add_common
-from .common import curves_figure, frozen_figure, run_experiment
+from .common import curves_and_frozen, run_experiment
 
 DEFAULT_COUNT = 16384  # a sample: all 65,536 take well over a minute on two cores
 
@@ -16,13 +16,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_common(parser, DEFAULT_COUNT)
 
 
-def figures(document: dict) -> dict:
-    """The PNGs --plot writes."""
-    title = "actuator modes"
-    return {
-        "actuator-curves.png": curves_figure(document, title),
-        "actuator-frozen.png": frozen_figure(document, "actuator", title),
-    }
+figures = curves_and_frozen("actuator", "actuator", "actuator modes")
+"""The PNGs --plot writes: actuator-curves.png and actuator-frozen.png."""
 
 
 def run(args: argparse.Namespace) -> int:

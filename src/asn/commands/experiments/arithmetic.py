@@ -6,7 +6,7 @@ import argparse
 
 from ...experiments import arithmetic
 from .common import add_arguments as add_common
-from .common import curves_figure, frozen_figure, run_experiment
+from .common import curves_and_frozen, run_experiment
 
 DEFAULT_COUNT = 16384  # a sample: all 65,536 take well over a minute on two cores
 
@@ -16,13 +16,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_common(parser, DEFAULT_COUNT)
 
 
-def figures(document: dict) -> dict:
-    """The PNGs --plot writes."""
-    title = "fixed point against float64"
-    return {
-        "arithmetic-curves.png": curves_figure(document, title),
-        "arithmetic-frozen.png": frozen_figure(document, "arithmetic", title),
-    }
+figures = curves_and_frozen("arithmetic", "arithmetic", "fixed point against float64")
+"""The PNGs --plot writes: arithmetic-curves.png and arithmetic-frozen.png."""
 
 
 def run(args: argparse.Namespace) -> int:

@@ -121,6 +121,20 @@ def curves_figure(document: dict, title: str):
     return fig
 
 
+def curves_and_frozen(name: str, key: str, title: str) -> Figures:
+    """The two PNGs --plot writes for an experiment of learning curves and
+    frozen rows: NAME-curves.png (curves_figure) and NAME-frozen.png
+    (frozen_figure, each row named by its `key`), both titled `title`."""
+
+    def figures(document: dict) -> dict:
+        return {
+            f"{name}-curves.png": curves_figure(document, title),
+            f"{name}-frozen.png": frozen_figure(document, key, title),
+        }
+
+    return figures
+
+
 def frozen_figure(document: dict, key: str, title: str):
     """Each row's frozen-run distance: median with quartiles as bars."""
     from matplotlib.figure import Figure

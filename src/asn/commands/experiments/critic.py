@@ -9,7 +9,7 @@ import argparse
 
 from ...experiments import critic
 from .common import add_arguments as add_common
-from .common import curves_figure, frozen_figure, run_experiment
+from .common import curves_and_frozen, run_experiment
 
 DEFAULT_COUNT = 2048  # a sample: all 65,536 take well over a minute on two cores
 
@@ -19,13 +19,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_common(parser, DEFAULT_COUNT)
 
 
-def figures(document: dict) -> dict:
-    """The PNGs --plot writes."""
-    title = "infrequent evaluation and the critic"
-    return {
-        "critic-curves.png": curves_figure(document, title),
-        "critic-frozen.png": frozen_figure(document, "condition", title),
-    }
+figures = curves_and_frozen("critic", "condition", "infrequent evaluation and the critic")
+"""The PNGs --plot writes: critic-curves.png and critic-frozen.png."""
 
 
 def run(args: argparse.Namespace) -> int:

@@ -6,7 +6,7 @@ import argparse
 
 from ...experiments import representation
 from .common import add_arguments as add_common
-from .common import curves_figure, frozen_figure, run_experiment
+from .common import curves_and_frozen, run_experiment
 
 DEFAULT_COUNT = 1024  # a sample: all 65,536 take well over a minute on two cores
 
@@ -16,13 +16,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_common(parser, DEFAULT_COUNT)
 
 
-def figures(document: dict) -> dict:
-    """The PNGs --plot writes."""
-    title = "ramps, boxes and tiles"
-    return {
-        "representation-curves.png": curves_figure(document, title),
-        "representation-frozen.png": frozen_figure(document, "encoder", title),
-    }
+figures = curves_and_frozen("representation", "encoder", "ramps, boxes and tiles")
+"""The PNGs --plot writes: representation-curves.png and representation-frozen.png."""
 
 
 def run(args: argparse.Namespace) -> int:
