@@ -4,6 +4,7 @@ cannot write into, and the figures' size, scale and axes drawn from
 hand-made documents. Parsing and drawing only: nothing here runs an
 experiment."""
 
+import importlib
 import os
 
 import pytest
@@ -156,3 +157,26 @@ def test_the_layers_figures_are_named_and_titled():
     frozen = figures["layers-frozen.png"].axes[0]
     assert frozen.get_title() == "the obstacle task, 4,096 RND states"
     assert [t.get_text() for t in frozen.get_yticklabels()] == ["one layer", "two layers"]
+
+
+# -- each experiment's figure titles and row names ----------------------------------------
+
+def _frozen_document(key):
+    return {"states": 7, "curves": _curves()["curves"],
+            "rows": [{key: "x", "built": True,
+                      "frozen_distance": {"q25": 1.0, "median": 2.0, "q75": 3.0}}]}
+
+
+@pytest.mark.parametrize("name, key, title", [
+    ("actuator", "actuator", "actuator modes"),
+    ("representation", "encoder", "ramps, boxes and tiles"),
+    ("arithmetic", "arithmetic", "fixed point against float64"),
+    ("critic", "condition", "infrequent evaluation and the critic"),
+    ("goal", "network", "distance to unseen goals"),
+])
+def test_each_figure_is_titled_and_its_rows_named_by_its_key(name, key, title):
+    module = importlib.import_module(f"asn.commands.experiments.{name}")
+    figures = module.figures(_frozen_document(key))
+    assert {f.axes[0].get_title() for f in figures.values()} == {f"{title}, 7 RND states"}
+    frozen = [f for n, f in figures.items() if n != f"{name}-curves.png"]
+    assert [t.get_text() for f in frozen for t in f.axes[0].get_yticklabels()] == ["x"]
