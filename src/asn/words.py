@@ -215,6 +215,12 @@ def _shown(value: Any, scale: int) -> int:
     return cell(round(value * scale)) if isinstance(value, float) else value
 
 
+def _stored(f: Forth, value: int, scale: int) -> int | float:
+    """A cell as a store puts it: as it is; in the float variant the value
+    `_shown` would push it as (hundredths for X W S Y)."""
+    return value / scale if f.machine.is_float else value  # type: ignore[attr-defined]
+
+
 def _arrays(f: AsnForth) -> None:
     """Block 301's and 313's array words (the float variant's shown as cells)."""
     net = lambda: f.machine.network  # noqa: E731
@@ -226,7 +232,8 @@ def _arrays(f: AsnForth) -> None:
 
     def store_w(f: Forth) -> None:
         value, j, i = f.pops(3)
-        net().w[_index(j, cells())][_index(i, inputs())] = value
+        row: list = net().w[_index(j, cells())]  # ints, or the float variant's floats
+        row[_index(i, inputs())] = _stored(f, value, 100)
 
     def fetch(array: Callable, size: Callable[[], int], scale: int = 100) -> Run:
         return lambda f: f.push(_shown(array()[_index(f.pop(), size())], scale))
@@ -234,7 +241,7 @@ def _arrays(f: AsnForth) -> None:
     def store(array: Callable, size: Callable[[], int]) -> Run:
         def run(f: Forth) -> None:
             value, i = f.pops(2)
-            array()[_index(i, size())] = value
+            array()[_index(i, size())] = _stored(f, value, 100)
 
         return run
 
