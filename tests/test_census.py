@@ -324,3 +324,25 @@ def test_the_summary_says_which_states_ran():
         assert format_states(parse_states(spec)) == spec
     result = census(parse_states("0-3,45974"), session=APPENDIX_A.replace(learn_steps=(20,)))
     assert summarize(result, APPENDIX_A.replace(learn_steps=(20,)))["states"] == "0-3,45974"
+
+
+class _Inline:
+    """An executor that runs each task as it is submitted (no processes)."""
+
+    def submit(self, function, *args):
+        from concurrent.futures import Future
+        future = Future()
+        future.set_result(function(*args))
+        return future
+
+
+@pytest.mark.parametrize("how", [{"workers": 1}, {"executor": _Inline()}])
+def test_progress_counts_every_machine_step_once(how):
+    """40 learning steps and five frozen runs of 12: 100 steps a machine."""
+    told = []
+    census(spread_states(9), session=SHORT, chunk=4, progress=lambda d, t: told.append((d, t)),
+           **how)
+    total = 9 * (40 + 5 * 12)
+    assert told[-1] == (total, total) and all(t == total for _, t in told)
+    done = [d for d, _ in told]
+    assert done == sorted(done) and len(told) >= 3
