@@ -54,3 +54,13 @@ def test_a_float_machine_learns_from_the_stored_weights():
     m.steps(30)
     assert f.machine.network.w == m.network.w
     assert f.machine.position == m.position
+
+
+@pytest.mark.parametrize("arithmetic", ["FIXED", "FLOAT"])
+def test_positions_and_goals_are_in_units(arithmetic):
+    f, _ = _shell(
+        f"{arithmetic} ARITHMETIC ! 5 -6 7 !GOAL 10 10 10 MOVE-TO -40 1 !POS "
+        "0 @GOAL 1 @GOAL 2 @GOAL 0 @POS 1 @POS"
+    )
+    assert f.stack == [5, -6, 7, 10, -40]
+    assert f.machine.position == (10, -40, 10)

@@ -8,7 +8,8 @@ REINF, UPDATE-WS, CELLNC, SHOWPOS, HELP (block 319); block 303's RANDOM,
 CHOOSE, DIST, GAUSS and block 302's `*E` and `10^`; block 313's CLAMP; the
 variables (C STD P POLD R NSTEPS LONGV DEBUG STEPSIZE RND and the
 exponents WEXP ... PEXP), constants (NUM-CELLS NUM-INPUTS COLUMNS RANGE
-ALL) and array words (@W !W @X !X @S !S @Y !Y @POS !POS @GOAL); and SAVE
+ALL) and array words (@W !W @X !X @S !S @Y !Y @POS !POS @GOAL, and the
+hidden layer's @HW !HW @HX !HX @HS !HS @HY !HY); and SAVE
 and RESTORE, which the listing did not have. DEBUG's tracing is the
 machine's: it writes to the interpreter's output.
 
@@ -222,21 +223,46 @@ def _stored(f: Forth, value: int, scale: int) -> int | float:
 
 
 def _arrays(f: AsnForth) -> None:
-    """Block 301's and 313's array words (the float variant's shown as cells)."""
-    net = lambda: f.machine.network  # noqa: E731
-    cells, inputs = (lambda: net().cells), (lambda: net().inputs)
+    """Block 301's and 313's array words (the float variant's shown as cells),
+    and the same words of the hidden layer (asn.layers): @HW !HW @HX ... !HY."""
+    _layer_words(f, "", lambda: f.machine.network)
+    _layer_words(f, "H", lambda: _hidden(f))
+
+    def store_pos(f: Forth) -> None:
+        value, i = f.pops(2)
+        machine = f.machine  # type: ignore[attr-defined]
+        machine.store_pos(_index(i, len(machine.last_position)), value)
+
+    joints = lambda: len(f.machine.position)  # noqa: E731
+    _word(f, "@POS", _fetch(f, lambda: f.machine.position, joints, 1), "( i -- p )")
+    _word(f, "!POS", store_pos, "( n i -- )")
+    _word(f, "@GOAL", _fetch(f, lambda: f.machine.goal, joints, 1), "( i -- g )")
+
+
+def _hidden(f: AsnForth):
+    """The machine's hidden layer, or one line when it has none."""
+    layer = f.machine.hidden
+    if layer is None:
+        raise ForthError("NO HIDDEN LAYER (n HIDDEN ! makes one)")
+    return layer
+
+
+def _fetch(f: AsnForth, array: Callable, size: Callable[[], int], scale: int = 100) -> Run:
+    return lambda f: f.push(_shown(array()[_index(f.pop(), size())], scale))
+
+
+def _layer_words(f: AsnForth, prefix: str, layer: Callable) -> None:
+    """@W !W @X !X @S !S @Y !Y of `layer()`, each name after its `@` or `!` prefixed."""
+    cells, inputs = (lambda: layer().cells), (lambda: layer().inputs)
 
     def fetch_w(f: Forth) -> None:
         j, i = f.pops(2)
-        f.push(_shown(net().w[_index(j, cells())][_index(i, inputs())], 100))
+        f.push(_shown(layer().w[_index(j, cells())][_index(i, inputs())], 100))
 
     def store_w(f: Forth) -> None:
         value, j, i = f.pops(3)
-        row: list = net().w[_index(j, cells())]  # ints, or the float variant's floats
+        row: list = layer().w[_index(j, cells())]  # ints, or the float variant's floats
         row[_index(i, inputs())] = _stored(f, value, 100)
-
-    def fetch(array: Callable, size: Callable[[], int], scale: int = 100) -> Run:
-        return lambda f: f.push(_shown(array()[_index(f.pop(), size())], scale))
 
     def store(array: Callable, size: Callable[[], int]) -> Run:
         def run(f: Forth) -> None:
@@ -245,23 +271,16 @@ def _arrays(f: AsnForth) -> None:
 
         return run
 
-    def store_pos(f: Forth) -> None:
-        value, i = f.pops(2)
-        machine = f.machine  # type: ignore[attr-defined]
-        machine.store_pos(_index(i, len(machine.last_position)), value)
-
-    joints = lambda: len(f.machine.position)  # noqa: E731
-    _word(f, "@W", fetch_w, "( j i -- w )")
-    _word(f, "!W", store_w, "( n j i -- )")
-    _word(f, "@X", fetch(lambda: net().x, inputs), "( i -- x )")
-    _word(f, "!X", store(lambda: net().x, inputs), "( n i -- )")
-    _word(f, "@S", fetch(lambda: net().s, cells), "( j -- s )")
-    _word(f, "!S", store(lambda: net().s, cells), "( n j -- )")
-    _word(f, "@Y", fetch(lambda: net().y, cells), "( j -- y )")
-    _word(f, "!Y", store(lambda: net().y, cells), "( n j -- )")
-    _word(f, "@POS", fetch(lambda: f.machine.position, joints, 1), "( i -- p )")
-    _word(f, "!POS", store_pos, "( n i -- )")
-    _word(f, "@GOAL", fetch(lambda: f.machine.goal, joints, 1), "( i -- g )")
+    _word(f, f"@{prefix}W", fetch_w, "( j i -- w )")
+    _word(f, f"!{prefix}W", store_w, "( n j i -- )")
+    for name, array, size, index in (
+        ("X", lambda: layer().x, inputs, "i"),
+        ("S", lambda: layer().s, cells, "j"),
+        ("Y", lambda: layer().y, cells, "j"),
+    ):
+        low = name.lower()
+        _word(f, f"@{prefix}{name}", _fetch(f, array, size), f"( {index} -- {low} )")
+        _word(f, f"!{prefix}{name}", store(array, size), f"( n {index} -- )")
 
 
 # == SAVE and RESTORE: one wording, the user's path ================================
