@@ -137,15 +137,20 @@ def test_run_refuses_a_schedule_that_is_not_positive(episodes, episode_steps):
         layers.run(1, episodes=episodes, episode_steps=episode_steps)
 
 
-def test_the_least_schedule_runs_and_counts_its_machine_steps(monkeypatch):
+def test_the_least_schedule_runs(monkeypatch):
+    monkeypatch.setattr(layers, "FROZEN_STEPS", 1)
+    document = layers.run(2, episodes=1, episode_steps=1, workers=1)
+    assert (document["episodes"], document["episode_steps"], document["states"]) == (1, 1, 2)
+    assert [len(row["reached_by_episode"]) for row in document["rows"]] == [1] * 5
+
+
+def test_progress_counts_every_machine_step(monkeypatch):
     monkeypatch.setattr(layers, "FROZEN_STEPS", 2)
     told = []
-    document = layers.run(3, episodes=1, episode_steps=1, workers=1,
-                          progress=lambda done, total: told.append((done, total)))
-    # 5 networks x 3 states x (1 x 1 learning + 4 starts x 2 frozen) machine-steps
-    assert told == [(27 * k, 135) for k in range(1, 6)]
-    assert (document["episodes"], document["episode_steps"], document["states"]) == (1, 1, 3)
-    assert [len(row["reached_by_episode"]) for row in document["rows"]] == [1] * 5
+    layers.run(3, episodes=2, episode_steps=3, workers=1,
+               progress=lambda done, total: told.append((done, total)))
+    # 5 networks x 3 states x (2 x 3 learning + 4 starts x 2 frozen) machine-steps
+    assert told == [(42 * k, 210) for k in range(1, 6)]
 
 
 def test_the_rows_are_each_network_on_every_state(monkeypatch):
