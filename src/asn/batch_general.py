@@ -650,13 +650,14 @@ class _HiddenLane(_Lane):
     hidden elements, then the output cells (one table entry, eight
     RANDOMs, each); both layers' sums and UPDATE-WS are block 305's and
     306's `*E` steps over int64 arrays, wrapped as cells (no float
-    shortcuts). ACT and EVAL are :class:`_Lane`'s.
+    shortcuts). ACT, EVAL, STEPS' loop (TRACES on the schedule's readings)
+    and the schedule's R (:mod:`asn.batch_evaluation`) are :class:`_Lane`'s.
     """
 
     def __init__(self, b: GeneralBatch, lo: int, hi: int):
         self.config = b.config
-        _take(self, b, (*_LANE_ARRAYS, *_HIDDEN_NAMES), lo, hi)
-        self.start = b.nsteps  # _Lane.run's step count (evaluation: every step)
+        _take(self, b, (*_LANE_ARRAYS, *_HIDDEN_NAMES, *_LEARNED), lo, hi)
+        self.float, self.head, self.start = False, 0, b.nsteps  # _Lane.run's step count
         self.sgn = (self.y // 100).astype(_I16)
         self.q = np.zeros(self.s.shape, _I16)
         self.one_std = _uniform(self.std)
@@ -666,6 +667,7 @@ class _HiddenLane(_Lane):
         for name in ("pos", "vel", "w", "x", "s", "rnd", "p", "pold", "r") + _HIDDEN_NAMES:
             getattr(b, "_" + name)[..., lo:hi] = getattr(self, name)
         b._y[:, lo:hi] = self.sgn * 100
+        b._delay_queue[:, lo:hi] = np.roll(self.delay_queue, -self.head, axis=0)  # oldest first
 
     def sense(self) -> None:
         """SENSE: X of the hidden layer (asn.encoders.encode_array)."""
@@ -693,8 +695,12 @@ class _HiddenLane(_Lane):
         return encoders.star_slash_array(noise, self.std, 100)  # `STD @ 100 */`
 
     def learn_net(self) -> None:
-        """LEARN-NET: R = POLD - P, then UPDATE-WS on the hidden layer and the output layer."""
-        np.subtract(self.pold, self.p, out=self.r)
+        """LEARN-NET: REINF (R = POLD - P, or the schedule's R), then UPDATE-WS
+        on the hidden layer and the output layer with that one R."""
+        if self.config.learns_otherwise:  # asn.evaluation's schedule
+            self.r[...] = batch_evaluation.reinforcement(self, self.reading)
+        else:
+            np.subtract(self.pold, self.p, out=self.r)
         self.hw[...] = _layer_update(self.hw, self.hx, self.hy, self.r, self.c)
         self.w[...] = _layer_update(self.w, self.x, self.sgn * 100, self.r, self.c)
 
@@ -746,12 +752,21 @@ class _FloatHiddenLane(_FloatLane):
                 self.pos, self.vel = block_array(config.obstacle, start, self.pos, self.vel)
             error = self.pos - self.goal  # EVAL
             self.p = _sum_in_order(error * error)
-            self.r = self.pold - self.p  # REINF
-            self.hw = self.hw + self.hx[None, :, :] * self.hy[:, None, :] * self.r * self.rate
-            self.w = self.w + self.x[None, :, :] * self.y[:, None, :] * self.r * self.rate
-            self.pold = self.p  # TRACES
+            reading = reads(config, cell(self.start + t))
+            self._learn_layers(reading)
+            if reading:
+                self.pold = self.p  # TRACES
             if every and t % every == 0:
                 record_row(self, out, t // every - 1, lo, hi)
+
+    def _learn_layers(self, reading: bool) -> None:
+        """REINF (the schedule's R with another evaluation), then UPDATE-WS on both layers."""
+        if self.config.learns_otherwise:
+            self.r = batch_evaluation.float_reinforcement(self, reading)
+        else:
+            self.r = self.pold - self.p  # REINF
+        self.hw = self.hw + self.hx[None, :, :] * self.hy[:, None, :] * self.r * self.rate
+        self.w = self.w + self.x[None, :, :] * self.y[:, None, :] * self.r * self.rate
 
     def _layer(self, w, x) -> tuple[np.ndarray, np.ndarray]:
         """S = sum_i w_ji x_i in index order, and S + the noise (RND moved)."""

@@ -72,8 +72,10 @@ The hidden layer and the obstacle
   cannot enter, one (lo, hi) pair of cells per joint, lo <= hi (given as
   lists in JSON). :func:`asn.actuators.block` says exactly how an ACT into
   it is stopped; EVAL is unchanged.
-- Not built together yet: a hidden layer with another ``evaluation``,
-  ``trace`` or ``critic`` (ValueError); the obstacle goes with every option.
+- A hidden layer goes with every ``evaluation`` schedule (the schedule's R
+  drives both layers' UPDATE-WS). Not built together yet: a hidden layer
+  with ``trace`` or ``critic`` (ValueError); the obstacle goes with every
+  option.
 
 >>> Config(hidden=4, obstacle=[[20, 30], [-40, 40], [-40, 40]]).to_dict()["obstacle"]
 [[20, 30], [-40, 40], [-40, 40]]
@@ -232,9 +234,9 @@ class Config:
         """``hidden`` in 0..32; ``obstacle`` None or one (lo, hi) cell pair per joint."""
         _check_int("hidden", self.hidden, 0, MAX_HIDDEN)
         object.__setattr__(self, "hidden", int(self.hidden))
-        if self.hidden and self.learns_otherwise:
+        if self.hidden and (self.trace or self.critic):
             raise ValueError(
-                "hidden must be 0 with another evaluation, traces or the critic "
+                "hidden must be 0 with traces or the critic "
                 f"(not built together yet), not {self.hidden}"
             )
         if self.obstacle is not None:

@@ -31,6 +31,10 @@ equations:
   (its X, its Y) and then to the output layer (the hidden Y, the output
   Y), with the same R and C: every element is driven by the same
   reinforcement.
+- With another ``evaluation`` (:mod:`asn.evaluation`: every K steps, at
+  the goal, delayed) that one R is the schedule's, and TRACES runs only on
+  the steps the schedule reads, as in the one-layer machine. Traces
+  (``trace``) and the critic are not built with a hidden layer yet.
 - The float variant: both layers are :class:`asn.network.FloatNetwork`;
   the hidden Y is -1.0, 0.0 or 1.0.
 

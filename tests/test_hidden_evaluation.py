@@ -1,0 +1,334 @@
+"""The two-layer ASN (hidden=H) with the evaluation schedules of asn.evaluation.
+
+The schedule's R (every K steps, only at the goal, delayed by D) drives
+both layers' UPDATE-WS, and TRACES runs only on the steps the schedule
+reads, as on the one-layer machine. Step by step, for a one-joint machine
+with two hidden elements and weights set by hand: the steps without a
+reading leave both layers alone, and every weight of both layers moves by
+block 306's `*E` steps, written out here, with the R the schedule gives
+(computed here from the recorded payoffs and positions, not by
+asn.evaluation). Then Batch == Machine over random configurations
+(fixed exactly, float64 with ``==`` as the other float tests), several
+hundred steps, chunked; SAVE/RESTORE resuming exactly; the refusal of a
+hidden layer with traces or the critic; a shell session.
+"""
+
+import io
+import json
+import random
+
+import pytest
+from test_batch_general import assert_same, batch, machines, random_options, random_run
+
+from asn import Machine
+from asn.batch_general import GeneralBatch
+from asn.config import Config
+from asn.shell import Output, run_lines
+from asn.words import AsnForth
+
+SCHEDULES = [
+    {"evaluation": "every", "eval_every": 3},
+    {"evaluation": "goal", "goal_radius": 12},
+    {"evaluation": "delayed", "delay": 2},
+]
+
+
+# == step by step, block 306's arithmetic written out ================================
+
+def _cell(n: int) -> int:
+    return (n + 0x8000) % 0x10000 - 0x8000
+
+
+def _star_slash(a: int, b: int, c: int) -> int:
+    """`a b c */`: 32-bit product, quotient toward zero, wrapped to a cell."""
+    product = a * b
+    quotient = abs(product) // abs(c)
+    return _cell(quotient if (product < 0) == (c < 0) else -quotient)
+
+
+def _updated(w, x, y, r: int, c: int):
+    """Block 306's UPDATE-WS by hand: w + ((x y 100 */) R *) C 10000 */, all cells."""
+    return [[_cell(wji + _star_slash(_cell(_star_slash(xi, yj, 100) * r), c, 10000))
+             for wji, xi in zip(row, x, strict=True)] for row, yj in zip(w, y, strict=True)]
+
+
+def _layers(m: Machine):
+    return ([row[:] for row in m.hidden.w], m.hidden.x[:], m.hidden.y[:],
+            [row[:] for row in m.network.w], m.network.x[:], m.network.y[:])
+
+
+def _hand_machine(**schedule) -> Machine:
+    m = Machine(4242, joints=1, hidden=2, **schedule)
+    m.hidden_weights = [[30, -20], [-10, 40]]
+    m.weights = [[25, -35]]
+    m.set_goal(5)
+    m.move_to(40)
+    return m
+
+
+def test_every_k_learns_only_on_its_readings_in_both_layers():
+    m = _hand_machine(evaluation="every", eval_every=3)
+    readings = 0
+    for _ in range(12):
+        last_reading = m.pold
+        before = _layers(m)
+        m.step()
+        if m.nsteps % 3:
+            assert m.r == 0 and m.pold == last_reading
+            assert _layers(m)[0] == before[0] and _layers(m)[3] == before[3]
+        else:
+            readings += 1
+            assert m.r == _cell(last_reading - m.p) and m.pold == m.p
+            hw, hx, hy, w, x, y = _layers(m)
+            assert x == hy
+            assert hw == _updated(before[0], hx, hy, m.r, m.c)
+            assert w == _updated(before[3], x, y, m.r, m.c)
+    assert readings == 4 and m.hidden.w != [[30, -20], [-10, 40]]
+
+
+def test_the_delayed_r_is_the_1982_r_of_d_steps_before_in_both_layers():
+    m = _hand_machine(evaluation="delayed", delay=2)
+    payoffs, rs = [m.p], []
+    for _ in range(10):
+        before = _layers(m)
+        m.step()
+        payoffs.append(m.p)
+        rs.append(m.r)
+        assert m.pold == m.p                         # TRACES after every step
+        hw, hx, hy, w, x, y = _layers(m)
+        assert hw == _updated(before[0], hx, hy, m.r, m.c)
+        assert w == _updated(before[3], x, y, m.r, m.c)
+    changes = [payoffs[t - 1] - payoffs[t] for t in range(1, 11)]   # R of 1982, by step
+    assert rs == [0, 0] + changes[:8]
+    assert any(rs)
+
+
+def test_the_goal_schedule_pays_both_layers_at_the_goal_and_outside():
+    m = _hand_machine(evaluation="goal", goal_radius=34)  # the goal region is -29..39
+    seen = set()
+    for _ in range(40):
+        before = _layers(m)
+        m.step()
+        distance = abs(m.last_position[0] - 5)
+        expected = 100 if distance <= 34 else (-100 if abs(m.last_position[0]) > 150 else 0)
+        assert m.r == expected
+        seen.add(expected)
+        hw, hx, hy, w, x, y = _layers(m)
+        assert hw == _updated(before[0], hx, hy, m.r, m.c)
+        assert w == _updated(before[3], x, y, m.r, m.c)
+    assert 100 in seen and 0 in seen
+
+
+def test_a_start_outside_the_workspace_is_a_failure_for_both_layers():
+    m = Machine(7, joints=1, hidden=3, evaluation="goal", goal_radius=0)
+    m.move_to(300)
+    before = _layers(m)
+    m.step()
+    assert m.r == -100 and abs(m.last_position[0]) > 150
+    hw, hx, hy, w, x, y = _layers(m)
+    assert hw == _updated(before[0], hx, hy, -100, m.c)
+    assert w == _updated(before[3], x, y, -100, m.c)
+
+
+# == Batch == Machine over random configurations ===================================
+
+def hidden_schedule_options(rng: random.Random, arithmetic: str) -> dict:
+    """A random general configuration with a hidden layer and a schedule."""
+    options = random_options(rng, arithmetic)
+    if arithmetic == "float":
+        options["joints"] = min(options["joints"], 7)   # see tests/test_batch_evaluation.py
+    options["hidden"] = rng.randint(1, 8)
+    options["evaluation"] = rng.choice(["every", "goal", "delayed"])
+    options["eval_every"] = rng.randint(2, 9)
+    options["goal_radius"] = rng.randint(0, 60)
+    options["delay"] = rng.randint(1, 6)
+    if rng.random() < 0.3:
+        options["obstacle"] = [sorted([rng.randint(-60, 60), rng.randint(-60, 60)])
+                               for _ in range(options["joints"])]
+    return options
+
+
+def assert_same_layers(b, ms) -> None:
+    """Both layers, the variables and the delay's queue, machine by machine."""
+    assert_same(b, ms)
+    for k, m in enumerate(ms):
+        where = f"machine {k}"
+        assert b.hidden_weights[k].tolist() == [list(row) for row in m.hidden.w], where
+        assert b.hidden_x[k].tolist() == list(m.hidden.x), where
+        assert b.hidden_s[k].tolist() == list(m.hidden.s), where
+        assert b.hidden_y[k].tolist() == list(m.hidden.y), where
+        assert b.queue[k].tolist() == m.learning.to_dict()["queue"], where
+
+
+def _run_and_compare(seed: int, arithmetic: str) -> None:
+    rng = random.Random(50_000 + seed)
+    options = hidden_schedule_options(rng, arithmetic)
+    run = random_run(rng, options, rng.randint(1, 5))
+    b = batch(run, options, chunk=rng.choice([1, 2, 3, 4096]))
+    assert isinstance(b, GeneralBatch)
+    ms = machines(run, options)
+    for n in (rng.randint(150, 300), rng.randint(1, 20)):   # the state carries over
+        b.steps(n)
+        for m in ms:
+            m.steps(n)
+        assert_same_layers(b, ms)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_random_configurations_fixed(seed):
+    _run_and_compare(seed, "fixed")
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_random_configurations_float(seed):
+    _run_and_compare(1000 + seed, "float")
+
+
+@pytest.mark.parametrize("schedule", SCHEDULES)
+@pytest.mark.parametrize("arithmetic", ["fixed", "float"])
+def test_the_words_between_runs(schedule, arithmetic):
+    options = {"hidden": 5, "arithmetic": arithmetic, **schedule}
+    run = random_run(random.Random(3), options, 4)
+    b, ms = batch(run, options, chunk=3), machines(run, options)
+    for word in ("steps", "init", "steps", "move_to", "steps", "set_goal", "steps"):
+        if word == "steps":
+            b.steps(37)
+            for m in ms:
+                m.steps(37)
+        elif word == "init":
+            b.init()
+            for m in ms:
+                m.init()
+        elif word == "move_to":
+            b.move_to((40, -20, 10))
+            for m in ms:
+                m.move_to(40, -20, 10)
+        else:
+            b.set_goal((-10, 30, 0))
+            for m in ms:
+                m.set_goal(-10, 30, 0)
+        assert_same_layers(b, ms)
+
+
+# == SAVE and RESTORE ==================================================================
+
+@pytest.mark.parametrize("options", [
+    {"hidden": 4, "evaluation": "every", "eval_every": 7},
+    {"hidden": 3, "evaluation": "delayed", "delay": 5},
+    {"hidden": 6, "evaluation": "goal", "goal_radius": 40},
+    {"hidden": 2, "evaluation": "delayed", "delay": 3, "arithmetic": "float", "joints": 2},
+    {"hidden": 5, "evaluation": "every", "eval_every": 4, "arithmetic": "float",
+     "obstacle": [[0, 5], [-50, 50], [-50, 50]]},
+])
+def test_save_restore_resumes_exactly(tmp_path, options):
+    m = Machine(91, **options)
+    joints = m.config.joints
+    m.move_to(*([35] * joints))
+    m.steps(25)                                  # between readings of every 7 and every 4
+    path = tmp_path / "m.json"
+    m.save(path)
+    data = json.loads(path.read_text())
+    assert "hidden" in data and "learning" in data
+    assert len(data["learning"]["queue"]) == options.get("delay", 0) * (
+        options["evaluation"] == "delayed")
+    r = Machine.restore(path)
+    assert r.config == m.config and r.to_dict() == m.to_dict()
+    m.steps(31)
+    r.steps(31)
+    assert r.to_dict() == m.to_dict()
+    assert r.hidden.w == m.hidden.w and any(any(row) for row in r.hidden.w)
+
+
+def test_every_k_resumes_between_readings(tmp_path):
+    """POLD is the last reading in the file, not the last P: the resumed run reads it."""
+    m = Machine(5, hidden=3, evaluation="every", eval_every=10)
+    m.move_to(50, 50, 50)
+    m.steps(14)
+    assert m.pold != m.p
+    m.save(tmp_path / "m.json")
+    r = Machine.restore(tmp_path / "m.json")
+    assert (r.p, r.pold, r.nsteps) == (m.p, m.pold, 14)
+    for machine in (m, r):
+        machine.steps(6)
+    assert r.to_dict() == m.to_dict() and r.pold == r.p
+
+
+# == what is still refused =============================================================
+
+REFUSED = "hidden must be 0 with traces or the critic (not built together yet), not {}"
+
+
+@pytest.mark.parametrize("learning", [
+    {"critic": True},
+    {"trace": 50},
+    {"trace": 1, "evaluation": "every"},
+    {"critic": True, "evaluation": "goal"},
+])
+def test_a_hidden_layer_with_traces_or_the_critic_is_one_line(learning):
+    with pytest.raises(ValueError) as caught:
+        Config(hidden=4, **learning)
+    assert str(caught.value) == REFUSED.format(4)
+    with pytest.raises(ValueError, match="^" + REFUSED.format(3).replace("(", r"\(")
+                       .replace(")", r"\)") + "$"):
+        GeneralBatch([1, 2], (10, 10, 10), hidden=3, **learning)
+    m = Machine(hidden=2, evaluation="every")
+    m.move_to(20, 20, 20)
+    m.steps(5)
+    before = m.to_dict()
+    with pytest.raises(ValueError) as caught:
+        m.reconfigured(**learning)
+    assert str(caught.value) == REFUSED.format(2) and "\n" not in str(caught.value)
+    assert m.to_dict() == before
+
+
+@pytest.mark.parametrize("options", [dict(hidden=4, **s) for s in SCHEDULES] + [
+    {"hidden": 32, "evaluation": "every", "eval_every": 1000},
+    {"hidden": 1, "evaluation": "every-step"},
+])
+def test_a_hidden_layer_with_a_schedule_is_built(options):
+    config = Config(**options)
+    assert config.hidden == options["hidden"] and not config.is_1982
+    assert Machine(**options).hidden.cells == options["hidden"]
+
+
+# == the shell ===========================================================================
+
+def transcript(lines, machine=None):
+    buffer = io.StringIO()
+    out = Output(buffer)
+    f = AsnForth(machine or Machine(), out=out)
+    run_lines(f, lines, out)
+    return buffer.getvalue(), f
+
+
+def test_a_shell_session_with_hidden_and_evaluation():
+    text, f = transcript([
+        "4 HIDDEN ! EVERY-K EVALUATION ! 3 EVAL-EVERY !",
+        "HIDDEN ? EVALUATION ? EVAL-EVERY ?",
+        "1 CRITIC !",
+        "50 TRACE !",
+        "VERY-SHORT 10 10 10 MOVE-TO 20 STEPS",
+    ])
+    assert text.splitlines()[:6] == [
+        "OK 4 HIDDEN ! EVERY-K EVALUATION ! 3 EVAL-EVERY !",
+        "OK HIDDEN ? EVALUATION ? EVAL-EVERY ?",
+        "4 1 3 OK 1 CRITIC !",
+        "CRITIC 1 REFUSED: " + REFUSED.format(4),
+        "OK 50 TRACE !",
+        "TRACE 50 REFUSED: " + REFUSED.format(4),
+    ]
+    assert f.machine.config == Config(hidden=4, evaluation="every", eval_every=3)
+    m = Machine(hidden=4, evaluation="every", eval_every=3)
+    m.very_short()
+    m.move_to(10, 10, 10)
+    m.steps(20)
+    assert f.machine.to_dict() == m.to_dict()
+    assert f"STEP NUMBER 20 POSITION {' '.join(map(str, m.last_position))} " in text
+
+
+def test_the_shell_can_go_from_a_schedule_to_a_hidden_layer_and_back():
+    text, f = transcript(["AT-GOAL EVALUATION ! 9 GOAL-RADIUS ! 6 HIDDEN !",
+                          "HIDDEN ? EVALUATION ? GOAL-RADIUS ?",
+                          "0 HIDDEN ! 1 CRITIC ! CRITIC ? HIDDEN ?"])
+    assert "6 2 9 OK" in text and "1 0 OK" in text and "REFUSED" not in text
+    assert f.machine.config == Config(evaluation="goal", goal_radius=9, critic=True)
