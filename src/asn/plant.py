@@ -201,7 +201,9 @@ class FloatArm(CartesianManipulator):
         )
 
     def eval(self) -> float:  # type: ignore[override]  # the float variant's payoff
-        return float(sum((p - g) ** 2 for p, g in zip(self.position, self.goal, strict=False)))
+        """Each square a product, as the batch's (C's pow may round x**2 otherwise)."""
+        errors = [p - g for p, g in zip(self.position, self.goal, strict=False)]
+        return float(sum(e * e for e in errors))
 
     def move_to(self, *joints) -> None:
         """MOVE-TO: the joints as floats (integers wrapped to cells first), at rest."""
