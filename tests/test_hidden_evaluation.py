@@ -1,4 +1,4 @@
-"""The two-layer ASN (hidden=H) with the evaluation schedules of asn.evaluation.
+"""The two-layer ASN (hidden=H) with the evaluation schedules and the critic.
 
 The schedule's R (every K steps, only at the goal, delayed by D) drives
 both layers' UPDATE-WS, and TRACES runs only on the steps the schedule
@@ -7,10 +7,12 @@ with two hidden elements and weights set by hand: the steps without a
 reading leave both layers alone, and every weight of both layers moves by
 block 306's `*E` steps, written out here, with the R the schedule gives
 (computed here from the recorded payoffs and positions, not by
-asn.evaluation). Then Batch == Machine over random configurations
-(fixed exactly, float64 with ``==`` as the other float tests), several
-hundred steps, chunked; SAVE/RESTORE resuming exactly; the refusal of a
-hidden layer with traces or the critic; a shell session.
+asn.evaluation). The critic reads the encoded inputs, the hidden layer's
+X, and its R_hat drives both layers: one step written out. Then Batch ==
+Machine over random configurations (fixed exactly, float64 with ``==`` as
+the other float tests), several hundred steps, chunked; SAVE/RESTORE
+resuming exactly; the refusal of a hidden layer with traces; a shell
+session.
 """
 
 import io
@@ -23,6 +25,7 @@ from test_batch_general import assert_same, batch, machines, random_options, ran
 from asn import Machine
 from asn.batch_general import GeneralBatch
 from asn.config import Config
+from asn.plant import FloatArm
 from asn.shell import Output, run_lines
 from asn.words import AsnForth
 
@@ -130,6 +133,45 @@ def test_a_start_outside_the_workspace_is_a_failure_for_both_layers():
     assert w == _updated(before[3], x, y, -100, m.c)
 
 
+def _ramps(p: int) -> list[int]:
+    """SENSE's two inputs of one joint: `p -100 75 */ 25 + CLAMP`, `p 100 75 */ 25 + CLAMP`."""
+    return [min(100, max(0, 25 + _star_slash(p, sign, 75))) for sign in (-100, 100)]
+
+
+def _predict(v, x) -> int:
+    """p = v . x: the wrapped sum of `v x 100 */`."""
+    total = 0
+    for vi, xi in zip(v, x, strict=True):
+        total = _cell(total + _star_slash(vi, xi, 100))
+    return total
+
+
+@pytest.mark.parametrize("schedule", [{}, {"evaluation": "every", "eval_every": 2}])
+def test_the_critic_reads_the_hidden_layers_x_and_drives_both_layers(schedule):
+    m = _hand_machine(critic=True, beta=60, gamma=90, critic_trace=70, **schedule)
+    m.learning.v = [40, -30]
+    m.learning.xbar = [500, 1200]
+    for _ in range(4):
+        before = _layers(m)
+        v, xbar, pold, start = m.learning.v[:], m.learning.xbar[:], m.pold, m.last_position[0]
+        m.step()
+        x, x_next = _ramps(start), _ramps(m.last_position[0])
+        assert m.hidden.x == x                       # the critic's x(t) is the hidden layer's X
+        reading = not schedule or m.nsteps % 2 == 0
+        r = _cell(pold - m.p) if reading else 0
+        xbar = [_cell(b + xi * 30) for b, xi in zip(xbar, x, strict=True)]
+        r_hat = _cell(_cell(r + _star_slash(_predict(v, x_next), 90, 100)) - _predict(v, x))
+        v = [_cell(vi + _star_slash(_star_slash(b, 60, 100), r_hat, 10000))
+             for vi, b in zip(v, xbar, strict=True)]
+        assert m.r == r_hat
+        assert m.learning.v == v
+        assert m.learning.xbar == [_star_slash(b, 70, 100) for b in xbar]
+        hw, hx, hy, w, x_out, y = _layers(m)
+        assert hw == _updated(before[0], hx, hy, r_hat, m.c)
+        assert w == _updated(before[3], x_out, y, r_hat, m.c)
+    assert m.learning.v != [40, -30]
+
+
 # == Batch == Machine over random configurations ===================================
 
 def hidden_schedule_options(rng: random.Random, arithmetic: str) -> dict:
@@ -138,7 +180,11 @@ def hidden_schedule_options(rng: random.Random, arithmetic: str) -> dict:
     if arithmetic == "float":
         options["joints"] = min(options["joints"], 7)   # see tests/test_batch_evaluation.py
     options["hidden"] = rng.randint(1, 8)
-    options["evaluation"] = rng.choice(["every", "goal", "delayed"])
+    if rng.random() < 0.5:
+        options.update(critic=True, beta=rng.randint(0, 100), gamma=rng.randint(0, 100),
+                       critic_trace=rng.randint(0, 99))
+    schedules = ["every", "goal", "delayed"] + (["every-step"] if "critic" in options else [])
+    options["evaluation"] = rng.choice(schedules)
     options["eval_every"] = rng.randint(2, 9)
     options["goal_radius"] = rng.randint(0, 60)
     options["delay"] = rng.randint(1, 6)
@@ -149,7 +195,7 @@ def hidden_schedule_options(rng: random.Random, arithmetic: str) -> dict:
 
 
 def assert_same_layers(b, ms) -> None:
-    """Both layers, the variables and the delay's queue, machine by machine."""
+    """Both layers, the variables, the delay's queue and the critic, machine by machine."""
     assert_same(b, ms)
     for k, m in enumerate(ms):
         where = f"machine {k}"
@@ -157,7 +203,11 @@ def assert_same_layers(b, ms) -> None:
         assert b.hidden_x[k].tolist() == list(m.hidden.x), where
         assert b.hidden_s[k].tolist() == list(m.hidden.s), where
         assert b.hidden_y[k].tolist() == list(m.hidden.y), where
-        assert b.queue[k].tolist() == m.learning.to_dict()["queue"], where
+        learned = m.learning.to_dict()
+        assert b.queue[k].tolist() == learned["queue"], where
+        assert b.critic_weights[k].tolist() == learned["v"], where
+        assert b.critic_traces[k].tolist() == learned["xbar"], where
+        assert len(learned["v"]) == (m.config.inputs if m.config.critic else 0), where
 
 
 def _run_and_compare(seed: int, arithmetic: str) -> None:
@@ -174,6 +224,21 @@ def _run_and_compare(seed: int, arithmetic: str) -> None:
         assert_same_layers(b, ms)
 
 
+def test_the_float_payoff_squares_as_the_batch_does():
+    """EVAL's (p - g)**2 went through C's pow, which rounds 2574.1736**2 one bit away
+    from the product the batch forms; long float runs reach such positions."""
+    d = 2532.1736 + 42
+    assert d**2 != d * d                              # the case itself
+    arm = FloatArm(config=Config(joints=2, arithmetic="float"))
+    arm.set_goal(-42, 3)
+    arm.move_to(2532.1736, 10.5)
+    assert arm.eval() == d * d + 7.5 * 7.5
+    b = GeneralBatch([1], (0, 0), (-42, 3), joints=2, arithmetic="float")
+    b._pos[...] = [[2532.1736], [10.5]]
+    b.eval()
+    assert b.payoff[0] == arm.eval()
+
+
 @pytest.mark.parametrize("seed", range(40))
 def test_random_configurations_fixed(seed):
     _run_and_compare(seed, "fixed")
@@ -184,7 +249,7 @@ def test_random_configurations_float(seed):
     _run_and_compare(1000 + seed, "float")
 
 
-@pytest.mark.parametrize("schedule", SCHEDULES)
+@pytest.mark.parametrize("schedule", [*SCHEDULES, {"critic": True}])
 @pytest.mark.parametrize("arithmetic", ["fixed", "float"])
 def test_the_words_between_runs(schedule, arithmetic):
     options = {"hidden": 5, "arithmetic": arithmetic, **schedule}
@@ -219,6 +284,10 @@ def test_the_words_between_runs(schedule, arithmetic):
     {"hidden": 2, "evaluation": "delayed", "delay": 3, "arithmetic": "float", "joints": 2},
     {"hidden": 5, "evaluation": "every", "eval_every": 4, "arithmetic": "float",
      "obstacle": [[0, 5], [-50, 50], [-50, 50]]},
+    {"hidden": 4, "critic": True},
+    {"hidden": 3, "critic": True, "evaluation": "every", "eval_every": 6, "beta": 90},
+    {"hidden": 2, "critic": True, "evaluation": "goal", "goal_radius": 40,
+     "arithmetic": "float"},
 ])
 def test_save_restore_resumes_exactly(tmp_path, options):
     m = Machine(91, **options)
@@ -229,8 +298,8 @@ def test_save_restore_resumes_exactly(tmp_path, options):
     m.save(path)
     data = json.loads(path.read_text())
     assert "hidden" in data and "learning" in data
-    assert len(data["learning"]["queue"]) == options.get("delay", 0) * (
-        options["evaluation"] == "delayed")
+    assert len(data["learning"]["v"]) == (m.config.inputs if m.config.critic else 0)
+    assert len(data["learning"]["queue"]) == (m.config.delay if "delay" in options else 0)
     r = Machine.restore(path)
     assert r.config == m.config and r.to_dict() == m.to_dict()
     m.steps(31)
@@ -255,16 +324,15 @@ def test_every_k_resumes_between_readings(tmp_path):
 
 # == what is still refused =============================================================
 
-REFUSED = "hidden must be 0 with traces or the critic (not built together yet), not {}"
+REFUSED = "hidden must be 0 with traces (not built together yet), not {}"
 
 
 @pytest.mark.parametrize("learning", [
-    {"critic": True},
     {"trace": 50},
     {"trace": 1, "evaluation": "every"},
-    {"critic": True, "evaluation": "goal"},
+    {"trace": 99, "critic": True, "evaluation": "goal"},
 ])
-def test_a_hidden_layer_with_traces_or_the_critic_is_one_line(learning):
+def test_a_hidden_layer_with_traces_is_one_line(learning):
     with pytest.raises(ValueError) as caught:
         Config(hidden=4, **learning)
     assert str(caught.value) == REFUSED.format(4)
@@ -284,8 +352,10 @@ def test_a_hidden_layer_with_traces_or_the_critic_is_one_line(learning):
 @pytest.mark.parametrize("options", [dict(hidden=4, **s) for s in SCHEDULES] + [
     {"hidden": 32, "evaluation": "every", "eval_every": 1000},
     {"hidden": 1, "evaluation": "every-step"},
+    {"hidden": 1, "critic": True},
+    {"hidden": 7, "critic": True, "evaluation": "delayed"},
 ])
-def test_a_hidden_layer_with_a_schedule_is_built(options):
+def test_a_hidden_layer_with_a_schedule_or_the_critic_is_built(options):
     config = Config(**options)
     assert config.hidden == options["hidden"] and not config.is_1982
     assert Machine(**options).hidden.cells == options["hidden"]
@@ -305,16 +375,13 @@ def test_a_shell_session_with_hidden_and_evaluation():
     text, f = transcript([
         "4 HIDDEN ! EVERY-K EVALUATION ! 3 EVAL-EVERY !",
         "HIDDEN ? EVALUATION ? EVAL-EVERY ?",
-        "1 CRITIC !",
         "50 TRACE !",
         "VERY-SHORT 10 10 10 MOVE-TO 20 STEPS",
     ])
-    assert text.splitlines()[:6] == [
+    assert text.splitlines()[:4] == [
         "OK 4 HIDDEN ! EVERY-K EVALUATION ! 3 EVAL-EVERY !",
         "OK HIDDEN ? EVALUATION ? EVAL-EVERY ?",
-        "4 1 3 OK 1 CRITIC !",
-        "CRITIC 1 REFUSED: " + REFUSED.format(4),
-        "OK 50 TRACE !",
+        "4 1 3 OK 50 TRACE !",
         "TRACE 50 REFUSED: " + REFUSED.format(4),
     ]
     assert f.machine.config == Config(hidden=4, evaluation="every", eval_every=3)
@@ -326,9 +393,25 @@ def test_a_shell_session_with_hidden_and_evaluation():
     assert f"STEP NUMBER 20 POSITION {' '.join(map(str, m.last_position))} " in text
 
 
+def test_a_shell_session_with_hidden_and_the_critic():
+    text, f = transcript(["3 HIDDEN ! 1 CRITIC ! DELAYED EVALUATION ! 2 DELAY ! CRITIC ?",
+                          "VERY-SHORT -30 40 10 MOVE-TO 15 STEPS SHOW-NET"])
+    assert "REFUSED" not in text and "1 OK" in text
+    m = Machine(hidden=3, critic=True, evaluation="delayed", delay=2)
+    m.very_short()
+    m.move_to(-30, 40, 10)
+    m.steps(15)
+    assert f.machine.to_dict() == m.to_dict() and any(m.learning.v)
+    v_row = text.splitlines()[-2]                   # SHOW-NET's last line, then OK
+    assert v_row.startswith("V ") and [int(v) for v in v_row.split()[1:]] == m.learning.v
+    assert len(m.learning.v) == 6                   # one per encoded input, not per hidden Y
+
+
 def test_the_shell_can_go_from_a_schedule_to_a_hidden_layer_and_back():
     text, f = transcript(["AT-GOAL EVALUATION ! 9 GOAL-RADIUS ! 6 HIDDEN !",
                           "HIDDEN ? EVALUATION ? GOAL-RADIUS ?",
-                          "0 HIDDEN ! 1 CRITIC ! CRITIC ? HIDDEN ?"])
-    assert "6 2 9 OK" in text and "1 0 OK" in text and "REFUSED" not in text
-    assert f.machine.config == Config(evaluation="goal", goal_radius=9, critic=True)
+                          "0 HIDDEN ! 1 CRITIC ! CRITIC ? HIDDEN ?",
+                          "2 HIDDEN ! 5 TRACE !", "HIDDEN ? TRACE ?"])
+    assert "6 2 9 OK" in text and "1 0 OK" in text
+    assert "\nTRACE 5 REFUSED: " + REFUSED.format(2) + "\n" in text and text.endswith("2 0 OK \n")
+    assert f.machine.config == Config(evaluation="goal", goal_radius=9, critic=True, hidden=2)

@@ -32,10 +32,10 @@ def test_obstacle_with_learning(seed):
 
 
 @pytest.mark.parametrize(
-    "learning", [{"critic": True}, {"trace": 50}, {"evaluation": "every", "critic": True}]
+    "learning", [{"critic": True, "trace": 1}, {"trace": 50}, {"evaluation": "every", "trace": 9}]
 )
 def test_a_hidden_layer_with_learning_is_refused(learning):
-    message = "hidden must be 0 with traces or the critic"
+    message = "hidden must be 0 with traces"
     with pytest.raises(ValueError, match=message):
         Machine(hidden=3, **learning)
     with pytest.raises(ValueError, match=message):

@@ -8,7 +8,8 @@ int16), so that machine k equals a scalar :class:`~asn.machine.Machine`.
 The fixed functions take a ``_Lane`` (int16 cells), the float ones a
 ``_FloatLane`` (float64); each reads and writes the lane's arrays ``trace_e``
 (cells, inputs, k), ``critic_v`` and ``critic_xbar`` (inputs, k) and ``delay_queue``
-(delay, k: a ring whose oldest entry is at ``head``).
+(delay, k: a ring whose oldest entry is at ``head``). With a hidden layer
+(:mod:`asn.layers`) the critic reads the encoded inputs, the lane's ``hx``.
 """
 
 from __future__ import annotations
@@ -64,8 +65,15 @@ def _predict(v: np.ndarray, x: np.ndarray) -> np.ndarray:
     return star_slash(v, x, 100).sum(axis=0, dtype=_I16)
 
 
+def _inputs(lane) -> np.ndarray:
+    """The encoded inputs the critic reads: X, or the hidden layer's X (asn.layers)."""
+    return lane.hx if lane.config.hidden else lane.x
+
+
 def _next_inputs(lane) -> np.ndarray:
     """The inputs SENSE will give the position and velocity ACT has left."""
+    if lane.config.hidden:
+        return encoders.encode_array(lane.config, lane.pos, lane.goal, lane.vel).astype(_I16)
     now = lane.x
     lane.x = now.copy()  # the goal's inputs stay
     lane.sense()
@@ -77,8 +85,9 @@ def criticize(lane, r: np.ndarray) -> np.ndarray:
     """The critic's step in cells (asn.evaluation): R_hat, and v and xbar learn."""
     config = lane.config
     lam = config.critic_trace
-    lane.critic_xbar += _I16(100 - lam) * lane.x
-    old_p = _predict(lane.critic_v, lane.x)
+    x = _inputs(lane)
+    lane.critic_xbar += _I16(100 - lam) * x
+    old_p = _predict(lane.critic_v, x)
     p = _predict(lane.critic_v, _next_inputs(lane))
     r_hat = (r + star_slash(p, config.gamma, 100)).astype(_I16) - old_p
     lane.critic_v += star_slash(star_slash(lane.critic_xbar, config.beta, 100), r_hat, 10000)
@@ -119,8 +128,9 @@ def float_criticize(lane, r: np.ndarray) -> np.ndarray:
     config = lane.config
     beta, gamma, lam = config.beta / 100, config.gamma / 100, config.critic_trace / 100
     x_next = encoders.encode_float(config, lane.pos, lane.goal, lane.vel)
-    lane.critic_xbar = lane.critic_xbar + (1.0 - lam) * lane.x
-    old_p = _dot(lane.critic_v, lane.x)
+    x = _inputs(lane)
+    lane.critic_xbar = lane.critic_xbar + (1.0 - lam) * x
+    old_p = _dot(lane.critic_v, x)
     p = _dot(lane.critic_v, x_next)
     r_hat = r + gamma * p - old_p
     step = beta * r_hat

@@ -664,7 +664,8 @@ class _HiddenLane(_Lane):
         self.table = cell_gauss_table(self.one_std)
 
     def store(self, b: GeneralBatch, lo: int, hi: int) -> None:
-        for name in ("pos", "vel", "w", "x", "s", "rnd", "p", "pold", "r") + _HIDDEN_NAMES:
+        cells = ("pos", "vel", "w", "x", "s", "rnd", "p", "pold", "r")
+        for name in (*cells, *_HIDDEN_NAMES, *_LEARNED):
             getattr(b, "_" + name)[..., lo:hi] = getattr(self, name)
         b._y[:, lo:hi] = self.sgn * 100
         b._delay_queue[:, lo:hi] = np.roll(self.delay_queue, -self.head, axis=0)  # oldest first

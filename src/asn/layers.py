@@ -33,8 +33,10 @@ equations:
   reinforcement.
 - With another ``evaluation`` (:mod:`asn.evaluation`: every K steps, at
   the goal, delayed) that one R is the schedule's, and TRACES runs only on
-  the steps the schedule reads, as in the one-layer machine. Traces
-  (``trace``) and the critic are not built with a hidden layer yet.
+  the steps the schedule reads, as in the one-layer machine. With the
+  critic it is R_hat, the critic's inputs being the encoded inputs (the
+  hidden layer's X, not the hidden Y). Traces (``trace``) are not built
+  with a hidden layer yet.
 - The float variant: both layers are :class:`asn.network.FloatNetwork`;
   the hidden Y is -1.0, 0.0 or 1.0.
 

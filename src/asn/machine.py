@@ -290,11 +290,14 @@ class Machine:
         self.r = self.pold - self.p if self.is_float else sub(self.pold, self.p)
 
     def _learned_reinf(self) -> None:
-        """R from the evaluation's schedule, then (with the critic) R_hat."""
-        learning, net = self._learned, self.network
+        """R from the evaluation's schedule, then (with the critic) R_hat.
+
+        The critic reads the encoded inputs: X of the hidden layer if there is one.
+        """
+        learning, inputs = self._learned, self._input_layer()
         r = learning.reinforcement(self.p, self.pold, self.nsteps, self.last_position, self.goal)
         if self.config.critic:
-            r = learning.criticize(r, net.x, self._encode(self.last_position))
+            r = learning.criticize(r, inputs.x, self._encode(self.last_position))
         self.r = r
 
     def update_ws(self) -> None:
