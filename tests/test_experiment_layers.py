@@ -50,7 +50,7 @@ def short(monkeypatch):
     monkeypatch.setattr(layers, "FROZEN_STEPS", 15)
 
 
-@pytest.mark.parametrize("network", ["one layer", "two layers, H=4", "one layer, no obstacle"])
+@pytest.mark.parametrize("network", ["one layer", "two layers, H=4", "two layers, H=8, critic", "one layer, no obstacle"])
 def test_the_figures_are_the_scalar_machines(network, short):
     got = layers.run_network(STATES, network, episodes=3, episode_steps=300)
     if network == "one layer, no obstacle":
@@ -73,8 +73,15 @@ def test_the_task_is_the_documented_one():
     assert layers.RADIUS == 5.0
     assert {name: layers.network_config(name).hidden for name in layers.NETWORKS} == {
         "one layer": 0, "two layers, H=4": 4, "two layers, H=8": 8, "two layers, H=16": 16,
-        "one layer, no obstacle": 0}
+        "one layer, critic": 0, "two layers, H=8, critic": 8, "one layer, no obstacle": 0}
     assert layers.network_config("one layer, no obstacle").obstacle is None
+    critics = [name for name in layers.NETWORKS if layers.network_config(name).critic]
+    assert critics == ["one layer, critic", "two layers, H=8, critic"]
+    for name in critics:  # BSA83's critic, every step evaluated, no traces
+        config = layers.network_config(name)
+        assert (config.beta, config.gamma, config.critic_trace) == (50, 95, 80)
+        assert config.evaluation == "every-step" and config.trace == 0
+        assert config.obstacle == layers.OBSTACLE
 
 
 def test_the_task_blocks_every_straight_way():

@@ -24,11 +24,12 @@ begins with MOVE-TO start e (the starts in turn). In each episode the arm
 or less, and the step of that is "how fast". Then `0 C ! 0 STD !` and
 from each start :data:`FROZEN_STEPS` noise-free steps: got round or not,
 and the distance left. The networks (:data:`NETWORKS`): one layer (the
-1982 network), two layers with H = 4, 8 and 16 hidden elements, and for
-scale one layer with no obstacle at all. R is the 1982 immediate
-reinforcement POLD - P throughout: a detour is punished step by step,
-so nothing here rewards going round except reaching the goal's
-neighbourhood by the noise's search.
+1982 network), two layers with H = 4, 8 and 16 hidden elements, one
+layer and two (H = 8) with the adaptive critic, and for scale one layer
+with no obstacle at all. R is the 1982 immediate reinforcement POLD - P
+(for the critic's rows, its R_hat built on that R): a detour is punished
+step by step, so nothing here rewards going round except reaching the
+goal's neighbourhood by the noise's search, or the critic's prediction.
 """
 
 from __future__ import annotations
@@ -73,9 +74,12 @@ NETWORKS: dict[str, dict[str, Any]] = {
     "two layers, H=4": {"obstacle": OBSTACLE, "hidden": 4},
     "two layers, H=8": {"obstacle": OBSTACLE, "hidden": 8},
     "two layers, H=16": {"obstacle": OBSTACLE, "hidden": 16},
+    "one layer, critic": {"obstacle": OBSTACLE, "critic": True},
+    "two layers, H=8, critic": {"obstacle": OBSTACLE, "hidden": 8, "critic": True},
     "one layer, no obstacle": {},
 }
-"""Each network's options (asn.config.Config)."""
+"""Each network's options (asn.config.Config); the critic's with its
+defaults (asn.evaluation: beta 50, gamma 95, critic_trace 80)."""
 
 
 def network_config(network: str) -> Config:
