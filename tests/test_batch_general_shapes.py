@@ -233,3 +233,21 @@ def test_a_per_machine_value_must_be_one_dimensional():
     ):
         b.c = [[1, 2]]
     assert b.c.tolist() == [100, 100]
+
+
+@pytest.mark.parametrize("options", [{}, OPTIONS])
+@pytest.mark.parametrize(
+    ("every", "record", "message"),
+    [
+        (-1, ("payoff",), r"^every must be positive$"),
+        (-2, ("payoff",), r"^every must be positive$"),
+        (1, ("payoff", "speed"), r"^cannot record \['speed'\]; choose from \("),
+    ],
+)
+def test_a_recording_that_cannot_be_is_refused_before_a_step(options, every, record, message):
+    from asn.batch import Batch
+
+    b = Batch([1, 2], STARTS, **options)
+    with pytest.raises(ValueError, match=message):
+        b.steps(5, every=every, record=record)
+    assert b.nsteps == 0 and (b.position == np.array(STARTS)).all()
