@@ -1,0 +1,127 @@
+"""The FORTH-79 system's outer interpreter, compiler and memory at their edges.
+
+A second set of tables for the mutation audit. Each expected value is the
+FORTH-79 standard applied by hand: ABORT "clears the data and return
+stacks, setting execution mode" and returns control to the terminal (so BLK
+is 0); QUIT "clears the return stack, setting execution mode, and returns
+control to the terminal" but keeps the data stack; `]` compiles only into a
+definition under way (this system refuses it outside one); INCLUDE nests at
+most MAX_INCLUDE files, however many INCLUDEs ran before.
+"""
+
+import io
+import sys
+
+import pytest
+
+from asn.forth import (
+    MAX_INCLUDE,
+    MAX_LOAD,
+    BlockFault,
+    Forth,
+    IncludeError,
+    ReturnStackFull,
+    StructureError,
+    UnknownWord,
+)
+
+
+def run(*lines):
+    """A fresh system that has interpreted `lines`."""
+    f = Forth(out=io.StringIO())
+    for line in lines:
+        f.interpret(line)
+    return f
+
+
+# == ABORT and QUIT: what an error and QUIT leave =============================
+def test_quit_clears_the_return_stack_and_keeps_the_data_stack():
+    f = run("5 >R 6 QUIT 7")
+    assert f.stack == [6] and f.rstack == []
+
+
+def test_an_error_clears_both_stacks_and_returns_to_the_terminal():
+    f = run("5 >R 9 BLK !")
+    assert f.rstack == [5] and f.blk == 9
+    with pytest.raises(UnknownWord):
+        f.interpret("1 2 NOSUCH")
+    assert f.stack == [] and f.rstack == [] and f.blk == 0
+    f.interpret("BLK @")
+    assert f.stack == [0]
+
+
+def _frames() -> int:
+    frame, n = sys._getframe(), 0
+    while frame is not None:
+        frame, n = frame.f_back, n + 1
+    return n
+
+
+def test_python_recursion_running_out_is_the_return_stack_full():
+    """A word that EXECUTEs itself, with Python's stack shorter than the return stack's 256."""
+    f = run("VARIABLE V : X V @ EXECUTE ; ' X V !")
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(_frames() + 120)
+    try:
+        with pytest.raises(ReturnStackFull, match="^RETURN STACK FULL$"):
+            f.interpret("1 2 X")
+    finally:
+        sys.setrecursionlimit(limit)
+    assert f.stack == [] and f.rstack == [] and f.state == 0
+    f.interpret("3 4 +")
+    assert f.stack == [7]
+
+
+# == the compiler outside a definition =========================================
+def test_right_bracket_outside_a_definition_refuses_to_compile():
+    f = run("1")
+    with pytest.raises(StructureError, match="^] WITHOUT A DEFINITION TO COMPILE INTO$"):
+        f.interpret("] 5")
+    assert f.stack == [] and f.state == 0 and f.compiling is None
+    f.interpret("6")
+    assert f.stack == [6]
+
+
+# == INCLUDE ====================================================================
+def test_include_nests_max_include_deep_every_time(tmp_path):
+    """A file that includes itself runs MAX_INCLUDE times, then is refused; again the same."""
+    path = tmp_path / "self.fs"
+    path.write_text(f"1 N +! INCLUDE {path}\n")
+    f = run("VARIABLE N")
+    for _ in range(3):
+        with pytest.raises(IncludeError, match="TOO DEEPLY NESTED$"):
+            f.interpret(f"0 N ! INCLUDE {path}")
+        f.interpret("N @")
+        assert f.stack == [MAX_INCLUDE]
+
+
+# == the blocks file ============================================================
+def test_open_blocks_names_the_file_and_a_failed_open_changes_nothing(tmp_path):
+    from asn.blocks import file_image
+
+    path = tmp_path / "one.fb"
+    path.write_bytes(file_image({1: ["11 22"]}, 2))
+    f = run()
+    f.open_blocks(path)
+    assert f.blocks_path == str(path)
+    with pytest.raises(BlockFault):
+        f.open_blocks(tmp_path / "missing.fb")
+    assert f.blocks_path == str(path)
+    f.interpret("1 LOAD")
+    assert f.stack == [11, 22]
+
+
+
+def test_load_nests_max_load_deep_every_time(tmp_path):
+    """A block that loads itself runs MAX_LOAD times, then is refused; again the same."""
+    from asn.blocks import file_image
+
+    path = tmp_path / "self.fb"
+    path.write_bytes(file_image({1: ["1 N +! 1 LOAD"]}, 2))
+    f = Forth(out=io.StringIO(), blocks=str(path))
+    f.interpret("VARIABLE N")
+    for _ in range(3):
+        with pytest.raises(BlockFault, match=f"LOAD NESTED {MAX_LOAD} DEEP AT BLOCK 1"):
+            f.interpret("0 N ! 1 LOAD")
+        f.interpret("N @")
+        assert f.stack == [MAX_LOAD]
