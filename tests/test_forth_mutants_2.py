@@ -17,9 +17,15 @@ import pytest
 from asn.forth import (
     MAX_INCLUDE,
     MAX_LOAD,
+    RETURN_DEPTH,
+    BadAddress,
     BlockFault,
+    Bye,
+    FileFailure,
     Forth,
     IncludeError,
+    Interrupted,
+    ReturnStackError,
     ReturnStackFull,
     StructureError,
     UnknownWord,
@@ -125,3 +131,54 @@ def test_load_nests_max_load_deep_every_time(tmp_path):
             f.interpret("0 N ! 1 LOAD")
         f.interpret("N @")
         assert f.stack == [MAX_LOAD]
+
+
+# == DO's loop frame counts on the return stack ================================
+def test_a_do_loop_takes_the_return_stacks_last_entry_and_no_more():
+    """L's call and its loop are two entries: after 254 >R cells they fill 256."""
+    f = run(": L 1 0 DO I LOOP ;", " ".join(["0 >R"] * (RETURN_DEPTH - 2)) + " L")
+    assert f.stack == [0] and len(f.rstack) == RETURN_DEPTH - 2
+    f.interpret("0 >R")
+    with pytest.raises(ReturnStackFull, match="^RETURN STACK FULL$"):
+        f.interpret("L")
+    assert f.stack == [] and f.rstack == []
+
+
+# == the inner interpreter's errors ==============================================
+def test_a_definition_ending_with_a_cell_on_the_return_stack_is_an_error():
+    f = run(": X 5 >R ;")
+    with pytest.raises(ReturnStackError, match="RETURN STACK UNBALANCED AT ;$"):
+        f.interpret("1 X")
+    assert f.stack == [] and f.rstack == []
+
+
+def test_a_bad_address_inside_a_definition_ends_it():
+    """-1 @ reads 65535 and 65536: past the end of memory."""
+    f = run(": X 1 -1 @ 2 ;")
+    with pytest.raises(BadAddress):
+        f.interpret("X 3")
+    assert f.stack == [] and f.rstack == []
+
+
+def test_bye_inside_a_definition_gives_back_the_return_stack_it_found():
+    f = run("5 >R : X 6 >R 7 BYE 8 ;")
+    with pytest.raises(Bye):
+        f.interpret("X")
+    assert f.rstack == [5] and f.stack == [7]
+
+
+def test_an_interrupt_is_consumed_by_the_word_call_it_stops():
+    f = run(": Y 1 2 + ;")
+    f.define("SIG", lambda f: setattr(f, "interrupt_requested", True))
+    f.interpret(": X SIG 4 ;")
+    with pytest.raises(Interrupted):
+        f.interpret("X")
+    assert f.interrupt_requested is False and f.stack == []
+    f.execute(f.find("Y"))  # the next word, run through the Python API, runs whole
+    assert f.stack == [3]
+
+
+def test_include_of_a_name_python_cannot_open_is_one_line():
+    f = run()
+    with pytest.raises(FileFailure, match="^INCLUDE A\x00B: embedded null byte$"):
+        f.interpret("INCLUDE A\x00B")
