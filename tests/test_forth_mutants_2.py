@@ -182,3 +182,44 @@ def test_include_of_a_name_python_cannot_open_is_one_line():
     f = run()
     with pytest.raises(FileFailure, match="^INCLUDE A\x00B: embedded null byte$"):
         f.interpret("INCLUDE A\x00B")
+
+
+# == what the shell's completion shows of each word ===============================
+DOCS = [("LOOP", "LOOP close a DO loop"), ("+LOOP", "+LOOP close a DO loop")]
+
+
+@pytest.mark.parametrize("name, doc", DOCS)
+def test_the_loop_ends_carry_their_comment(name, doc):
+    assert run().words[name].doc == doc
+
+
+# == \ in a block: a comment to the end of its 64-character line ===================
+def _line(*words_at):
+    """A 64-character line with each (column, word) written at its column."""
+    chars = [" "] * 64
+    for column, word in words_at:
+        chars[column : column + len(word)] = word
+    return "".join(chars)
+
+
+BACKSLASH = [
+    # ( block 1's lines, the stack after 1 LOAD )
+    (["1 \\ 2 3", "4"], [1, 4]),
+    ([_line((0, "1"), (2, "\\"), (63, "9")), "45 6"], [1, 45, 6]),   # the line's last column
+    ([_line((61, "1"), (63, "\\")), "5"], [1, 5]),                   # \ in the last column
+    (["1", "\\ 2", "3"], [1, 3]),                                    # \ in the first column
+    (["1", _line((0, "2"), (63, "\\")), "3 \\ 4", "5"], [1, 2, 3, 5]),
+    (["1", "2", "\\ 3", _line((0, "4"), (63, "\\")), "5"], [1, 2, 4, 5]),
+    ([""] * 15 + ["7 \\ 8"], [7]),                                   # the block's last line
+]
+
+
+@pytest.mark.parametrize("lines, stack", BACKSLASH)
+def test_backslash_in_a_block_ends_at_its_line(tmp_path, lines, stack):
+    from asn.blocks import file_image
+
+    path = tmp_path / "comment.fb"
+    path.write_bytes(file_image({1: lines}, 2))
+    f = Forth(out=io.StringIO(), blocks=str(path))
+    f.interpret("1 LOAD")
+    assert f.stack == stack
