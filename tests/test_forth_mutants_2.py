@@ -223,3 +223,19 @@ def test_backslash_in_a_block_ends_at_its_line(tmp_path, lines, stack):
     f = Forth(out=io.StringIO(), blocks=str(path))
     f.interpret("1 LOAD")
     assert f.stack == stack
+
+
+# == WORDS: each name and the blank after it within 64 columns =====================
+WORDS = [
+    # ( names defined, oldest first; WORDS' first line: the newest names first )
+    (["B" * 31, "A" * 31], "A" * 31 + " " + "B" * 31),      # 32 + 32 columns: one line
+    (["B" * 31, "A" * 32], "A" * 32),                       # 33 + 32: B wraps
+    (["B" * 30, "A" * 32], "A" * 32 + " " + "B" * 30),      # 33 + 31
+]
+
+
+@pytest.mark.parametrize("names, first", WORDS)
+def test_words_fills_each_line_to_64_columns(names, first):
+    f = run(*(f": {name} ;" for name in names), "WORDS")
+    lines = f.out.getvalue().splitlines()
+    assert lines[0] == first
