@@ -79,10 +79,14 @@ def test_python_recursion_running_out_is_the_return_stack_full():
 
 
 # == the compiler outside a definition =========================================
-def test_right_bracket_outside_a_definition_refuses_to_compile():
+COMPILE_OUTSIDE = ["] 5", "1 STATE ! 5", "1 STATE ! DUP"]
+
+
+@pytest.mark.parametrize("line", COMPILE_OUTSIDE)
+def test_compiling_outside_a_definition_is_refused(line):
     f = run("1")
-    with pytest.raises(StructureError, match="^] WITHOUT A DEFINITION TO COMPILE INTO$"):
-        f.interpret("] 5")
+    with pytest.raises(StructureError, match="WITHOUT A DEFINITION TO COMPILE INTO$"):
+        f.interpret(line)
     assert f.stack == [] and f.state == 0 and f.compiling is None
     f.interpret("6")
     assert f.stack == [6]
