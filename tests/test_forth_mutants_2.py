@@ -30,6 +30,7 @@ from asn.forth import (
     StructureError,
     UnknownWord,
 )
+from asn.memory import SIZE, Memory
 
 
 def run(*lines):
@@ -243,3 +244,18 @@ def test_words_fills_each_line_to_64_columns(names, first):
     f = run(*(f": {name} ;" for name in names), "WORDS")
     lines = f.out.getvalue().splitlines()
     assert lines[0] == first
+
+
+# == memory: FORTH-79's "no action for n <= 0" looks at no address ================
+NO_ACTION = [
+    ("fill", (SIZE, 0, 65)), ("fill", (-40000, -1, 65)),
+    ("text", (SIZE, 0)), ("text", (-40000, -5)),
+]
+
+
+@pytest.mark.parametrize("method, args", NO_ACTION)
+def test_no_action_for_a_count_of_zero_or_less(method, args):
+    m = Memory()
+    before = bytes(m.bytes)
+    result = getattr(m, method)(*args)
+    assert result in (None, "") and bytes(m.bytes) == before
