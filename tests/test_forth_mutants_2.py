@@ -25,10 +25,15 @@ from asn.forth import (
     Forth,
     IncludeError,
     Interrupted,
+    LoadError,
+    NotAWord,
     ReturnStackError,
     ReturnStackFull,
+    StackOverflow,
     StructureError,
     UnknownWord,
+    WordError,
+    parse_number,
 )
 from asn.memory import SIZE, Memory
 
@@ -259,3 +264,97 @@ def test_no_action_for_a_count_of_zero_or_less(method, args):
     before = bytes(m.bytes)
     result = getattr(m, method)(*args)
     assert result in (None, "") and bytes(m.bytes) == before
+
+
+# == the documented limits ==========================================================
+def test_the_data_stack_holds_1024_cells():
+    f = run(" ".join(["1"] * 1024))
+    assert len(f.stack) == 1024
+    with pytest.raises(StackOverflow, match="STACK FULL$"):
+        f.interpret("2")
+
+
+def test_the_return_stack_holds_256_entries():
+    f = run(" ".join(["1 >R"] * 256))
+    assert len(f.rstack) == 256
+    with pytest.raises(ReturnStackFull):
+        f.interpret("2 >R")
+
+
+def test_include_opens_16_files_at_once(tmp_path):
+    path = tmp_path / "self.fs"
+    path.write_text(f"1 N +! INCLUDE {path}\n")
+    f = run("VARIABLE N")
+    with pytest.raises(IncludeError, match="TOO DEEPLY NESTED$"):
+        f.interpret(f"INCLUDE {path}")
+    f.interpret("N @")
+    assert f.stack == [16]
+
+
+def test_bound_cells_take_even_addresses_from_0x1000():
+    from asn.forth import Memory as BoundMemory
+
+    m = BoundMemory()
+    assert [m.cell_of(5), m.cell_of(6)] == [0x1000, 0x1002]
+    assert [m.fetch(0x1000), m.fetch(0x1002)] == [5, 6]
+
+
+# == the errors' messages and what they carry ========================================
+def test_r_from_without_a_to_r_value_says_so():
+    f = run()
+    with pytest.raises(ReturnStackError) as info:
+        f.interpret(": X R> ; X")
+    assert str(info.value) == "R> RETURN STACK HOLDS NO >R VALUE"
+
+
+ERROR_TEXTS = [
+    (WordError(), "FAILED", ("FAILED",)),
+    (WordError(word="X"), "X FAILED", ("FAILED",)),
+    (WordError("BAD"), "BAD", ("BAD",)),
+    (NotAWord(), "NOT AN EXECUTION TOKEN", ("NOT AN EXECUTION TOKEN",)),
+    (ReturnStackError(word="R>"), "R> RETURN STACK HOLDS NO >R VALUE",
+     ("RETURN STACK HOLDS NO >R VALUE",)),
+]
+
+
+@pytest.mark.parametrize("error, text, args", ERROR_TEXTS)
+def test_word_errors_read_as_their_reason(error, text, args):
+    assert str(error) == text and error.args == args
+
+
+def test_errors_carry_what_they_name(tmp_path):
+    from asn.blocks import file_image
+
+    f = run()
+    with pytest.raises(UnknownWord) as unknown:
+        f.interpret("NOSUCH")
+    missing = tmp_path / "missing.fs"
+    with pytest.raises(FileFailure) as failure:
+        f.interpret(f"INCLUDE {missing}")
+    path = tmp_path / "bad.fb"
+    path.write_bytes(file_image({3: ["1 NOSUCH"]}, 4))
+    f.open_blocks(path)
+    with pytest.raises(LoadError) as load:
+        f.interpret("3 LOAD")
+    assert unknown.value.name == "NOSUCH" and failure.value.path == str(missing)
+    assert load.value.block == 3 and isinstance(load.value.cause, UnknownWord)
+
+
+# == numbers in BASE ===================================================================
+NUMBERS = [
+    # ( token, base, value or None )
+    ("12", 10, 12), ("-80", 10, -80), ("A", 10, None),
+    ("9", 9, None), ("10", 9, 9), ("A", 11, 10), ("10", 11, 11),
+    ("-", 16, None), ("-", 10, None), ("G", 16, None), ("1G", 16, None), ("F", 16, 15),
+    ("2", 2, None), ("1", 2, 1), ("0", 1, None), ("Z", 36, 35), ("Z", 37, None),
+    ("1" + "0" * 16, 10, 0), ("-1" + "0" * 16, 10, 0),
+]
+
+
+@pytest.mark.parametrize("token, base, value", NUMBERS)
+def test_parse_number_in_base(token, base, value):
+    assert parse_number(token, base) == value
+
+
+def test_parse_number_reads_decimal_by_default():
+    assert [parse_number("12"), parse_number("A"), parse_number("-9")] == [12, None, -9]
