@@ -358,3 +358,33 @@ def test_parse_number_in_base(token, base, value):
 
 def test_parse_number_reads_decimal_by_default():
     assert [parse_number("12"), parse_number("A"), parse_number("-9")] == [12, None, -9]
+
+
+# == the input stream at its end: WORD, ." and ( ======================================
+WORD_AT_END = [
+    # ( the line WORD reads, the count of what it leaves ): leading delimiters skipped,
+    # an exhausted input stream a zero length (FORTH-79)
+    ("41 WORD ))AB)", 2), ("41 WORD", 0), ("41 WORD )))", 0), ("41 WORD ) ", 1),
+    ("41 WORD  AB", 3),
+]
+
+
+@pytest.mark.parametrize("line, count", WORD_AT_END)
+def test_word_at_the_end_of_the_input(line, count):
+    f = run(line, "COUNT SWAP DROP")
+    assert f.stack[-1] == count
+
+
+@pytest.mark.parametrize("line", ['."', '1 ."', "(", "1 ("])
+def test_text_and_comment_words_at_the_end_of_a_line_want_their_closing(line):
+    f = run()
+    with pytest.raises(StructureError, match="WITHOUT ITS CLOSING"):
+        f.interpret(line)
+    assert f.stack == []
+
+
+def test_upto_reads_text_up_to_a_delimiter_at_the_start():
+    from asn.forth import Reader
+
+    r = Reader('"AB"')
+    assert (r.upto('"'), r.upto('"'), r.upto('"')) == ("", "AB", None)
