@@ -365,7 +365,7 @@ WORD_AT_END = [
     # ( the line WORD reads, the count of what it leaves ): leading delimiters skipped,
     # an exhausted input stream a zero length (FORTH-79)
     ("41 WORD ))AB)", 2), ("41 WORD", 0), ("41 WORD )))", 0), ("41 WORD ) ", 1),
-    ("41 WORD  AB", 3),
+    ("41 WORD  AB", 3), ("41 WORD AB)5 DROP", 2),  # the next word starts right after the delimiter
 ]
 
 
