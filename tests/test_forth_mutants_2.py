@@ -297,6 +297,27 @@ def test_bound_cells_take_even_addresses_from_0x1000():
     m = BoundMemory()
     assert [m.cell_of(5), m.cell_of(6)] == [0x1000, 0x1002]
     assert [m.fetch(0x1000), m.fetch(0x1002)] == [5, 6]
+    m.store(0x1000, 9)
+    assert [m.fetch(0x1000), m.fetch(0x1002), m.fetch(m.cell_of())] == [9, 6, 0]
+
+
+def test_a_bound_cell_is_read_at_either_spelling_of_its_address():
+    """-32768 is 0x8000; 65535 is the last address, a cell there is bound, not in memory."""
+    from asn.forth import Memory as BoundMemory
+
+    m = BoundMemory()
+    box = {0x8000: 11, 0xFFFF: 12}
+    for at in box:
+        m.bind(lambda at=at: box[at], lambda v, at=at: box.__setitem__(at, v), at=at)
+    assert [m.fetch(-32768), m.fetch(0x8000), m.fetch(0xFFFF), m.fetch(-1)] == [11, 11, 12, 12]
+    m.store(-32768, 21)
+    m.store(0xFFFF, 22)
+    assert box == {0x8000: 21, 0xFFFF: 22}
+
+
+def test_forget_removes_the_newest_of_two_identical_definitions():
+    f = run(": X ; : Y 5 ; : X ; FORGET X Y")
+    assert f.stack == [5]
 
 
 # == the errors' messages and what they carry ========================================
