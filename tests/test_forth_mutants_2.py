@@ -409,3 +409,19 @@ def test_upto_reads_text_up_to_a_delimiter_at_the_start():
 
     r = Reader('"AB"')
     assert (r.upto('"'), r.upto('"'), r.upto('"')) == ("", "AB", None)
+
+
+@pytest.mark.parametrize("outside, bound", [(SIZE, 0), (-32769, 0x7FFF)])
+def test_an_address_outside_memory_reaches_no_bound_cell(outside, bound):
+    """65536 and -32769 are no addresses, though their low 16 bits name bound cells."""
+    from asn import memory as mem
+    from asn.forth import Memory as BoundMemory
+
+    m = BoundMemory()
+    box = [7]
+    m.bind(lambda: box[0], lambda v: box.__setitem__(0, v), at=bound)
+    with pytest.raises(mem.BadAddress):
+        m.fetch(outside)
+    with pytest.raises(mem.BadAddress):
+        m.store(outside, 9)
+    assert box == [7] and m.fetch(bound) == 7
