@@ -367,6 +367,7 @@ NUMBERS = [
     ("12", 10, 12), ("-80", 10, -80), ("A", 10, None),
     ("9", 9, None), ("10", 9, 9), ("A", 11, 10), ("10", 11, 11),
     ("-", 16, None), ("-", 10, None), ("G", 16, None), ("1G", 16, None), ("F", 16, 15),
+    ("1.5", 16, None), ("$", 2, None), ("-.", 16, None),
     ("2", 2, None), ("1", 2, 1), ("0", 1, None), ("Z", 36, 35), ("Z", 37, None),
     ("1" + "0" * 16, 10, 0), ("-1" + "0" * 16, 10, 0),
 ]
@@ -425,3 +426,9 @@ def test_an_address_outside_memory_reaches_no_bound_cell(outside, bound):
     with pytest.raises(mem.BadAddress):
         m.store(outside, 9)
     assert box == [7] and m.fetch(bound) == 7
+
+
+def test_a_forgotten_words_token_stays_dead_when_its_twin_is_defined():
+    f = run(": X ; ' X FORGET X : X ;")
+    with pytest.raises(NotAWord, match="IS NOT AN EXECUTION TOKEN$"):
+        f.interpret("EXECUTE")
