@@ -96,12 +96,6 @@ def test_is_1982(options, is_1982):
     ({"joints": 2, "obstacle": [[0, 1], [0, 1], [0, 1]]},
      "obstacle must be None or 2 pairs (lo, hi) of cells with lo <= hi, "
      "not [[0, 1], [0, 1], [0, 1]]"),
-    ({"hidden": 2, "critic": True, "trace": 80},
-     "hidden must be 0 with traces (not built together yet), not 2"),
-    ({"hidden": 1, "trace": 10},
-     "hidden must be 0 with traces (not built together yet), not 1"),
-    ({"hidden": 4, "evaluation": "delayed", "trace": 5},
-     "hidden must be 0 with traces (not built together yet), not 4"),
     ({"encoder": "tiles", "tilings": 100, "tiles": 200, "joints": 2},
      "tiles of this size needs 40000 inputs, which does not fit in a cell (at most 32767)"),
     ({"encoder": "tiles", "tilings": 100, "tiles": 163, "joints": 2, "goal_inputs": True},

@@ -11,7 +11,7 @@ asn.evaluation). The critic reads the encoded inputs, the hidden layer's
 X, and its R_hat drives both layers: one step written out. Then Batch ==
 Machine over random configurations (fixed exactly, float64 with ``==`` as
 the other float tests), several hundred steps, chunked; SAVE/RESTORE
-resuming exactly; the refusal of a hidden layer with traces; a shell
+resuming exactly; each layer's own traces, by hand; a shell
 session.
 """
 
@@ -183,7 +183,10 @@ def hidden_schedule_options(rng: random.Random, arithmetic: str) -> dict:
     if rng.random() < 0.5:
         options.update(critic=True, beta=rng.randint(0, 100), gamma=rng.randint(0, 100),
                        critic_trace=rng.randint(0, 99))
-    schedules = ["every", "goal", "delayed"] + (["every-step"] if "critic" in options else [])
+    if rng.random() < 0.5:
+        options["trace"] = rng.randint(1, 99)
+    learns = "critic" in options or "trace" in options
+    schedules = ["every", "goal", "delayed"] + (["every-step"] if learns else [])
     options["evaluation"] = rng.choice(schedules)
     options["eval_every"] = rng.randint(2, 9)
     options["goal_radius"] = rng.randint(0, 60)
@@ -207,6 +210,8 @@ def assert_same_layers(b, ms) -> None:
         assert b.queue[k].tolist() == learned["queue"], where
         assert b.critic_weights[k].tolist() == learned["v"], where
         assert b.critic_traces[k].tolist() == learned["xbar"], where
+        assert b.eligibility[k].tolist() == learned["e"], where
+        assert b.hidden_eligibility[k].tolist() == learned.get("he", []), where
         assert len(learned["v"]) == (m.config.inputs if m.config.critic else 0), where
 
 
@@ -288,6 +293,9 @@ def test_the_words_between_runs(schedule, arithmetic):
     {"hidden": 3, "critic": True, "evaluation": "every", "eval_every": 6, "beta": 90},
     {"hidden": 2, "critic": True, "evaluation": "goal", "goal_radius": 40,
      "arithmetic": "float"},
+    {"hidden": 3, "trace": 60},
+    {"hidden": 4, "trace": 30, "critic": True, "evaluation": "every", "eval_every": 7},
+    {"hidden": 2, "trace": 85, "evaluation": "delayed", "delay": 2, "arithmetic": "float"},
 ])
 def test_save_restore_resumes_exactly(tmp_path, options):
     m = Machine(91, **options)
@@ -322,9 +330,35 @@ def test_every_k_resumes_between_readings(tmp_path):
     assert r.to_dict() == m.to_dict() and r.pold == r.p
 
 
-# == what is still refused =============================================================
+# == both layers with traces =========================================================
 
-REFUSED = "hidden must be 0 with traces (not built together yet), not {}"
+def _traced(e, w, x, y, r: int, c: int, delta: int):
+    """asn.evaluation's rule by hand, one layer: e = e delta 100 */ + x y * (100 - delta)
+    100 */, then w + (e R 100 */) C 10000 */, all cells."""
+    e2 = [[_cell(_star_slash(eji, delta, 100) + _star_slash(_cell(xi * yj), 100 - delta, 100))
+           for eji, xi in zip(row, x, strict=True)] for row, yj in zip(e, y, strict=True)]
+    w2 = [[_cell(wji + _star_slash(_star_slash(eji, r, 100), c, 10000))
+           for wji, eji in zip(wrow, erow, strict=True)] for wrow, erow in zip(w, e2, strict=True)]
+    return e2, w2
+
+
+@pytest.mark.parametrize("delta", [1, 50, 99])
+def test_each_layer_learns_from_its_own_traces(delta):
+    m = _hand_machine(trace=delta)
+    assert m.learning.e == [[0, 0]] and m.learning.he == [[0, 0], [0, 0]]
+    he, e = m.learning.he, m.learning.e
+    for step in range(6):
+        before = _layers(m)
+        he_before, e_before = [row[:] for row in he], [row[:] for row in e]
+        m.steps(1)
+        hw, hx, hy, w, x_out, y = _layers(m)
+        assert x_out == hy                                     # the hidden Y is the output X
+        want_he, want_hw = _traced(he_before, before[0], hx, hy, m.r, m.c, delta)
+        want_e, want_w = _traced(e_before, before[3], x_out, y, m.r, m.c, delta)
+        assert (m.learning.he, hw) == (want_he, want_hw), step
+        assert (m.learning.e, w) == (want_e, want_w), step
+        he, e = m.learning.he, m.learning.e
+    assert any(any(row) for row in he) and any(any(row) for row in e)
 
 
 @pytest.mark.parametrize("learning", [
@@ -332,21 +366,37 @@ REFUSED = "hidden must be 0 with traces (not built together yet), not {}"
     {"trace": 1, "evaluation": "every"},
     {"trace": 99, "critic": True, "evaluation": "goal"},
 ])
-def test_a_hidden_layer_with_traces_is_one_line(learning):
-    with pytest.raises(ValueError) as caught:
-        Config(hidden=4, **learning)
-    assert str(caught.value) == REFUSED.format(4)
-    with pytest.raises(ValueError, match="^" + REFUSED.format(3).replace("(", r"\(")
-                       .replace(")", r"\)") + "$"):
-        GeneralBatch([1, 2], (10, 10, 10), hidden=3, **learning)
-    m = Machine(hidden=2, evaluation="every")
+def test_a_hidden_layer_with_traces_is_built_and_saved(learning, tmp_path):
+    m = Machine(hidden=4, **learning)
+    assert len(m.learning.he) == 4 and all(len(row) == m.config.inputs for row in m.learning.he)
+    assert len(m.learning.e) == 3 and all(len(row) == 4 for row in m.learning.e)
+    b = GeneralBatch([1, 2], (10, 10, 10), hidden=3, **learning)
+    assert b.hidden_eligibility.shape == (2, 3, 6) and b.eligibility.shape == (2, 3, 3)
     m.move_to(20, 20, 20)
     m.steps(5)
-    before = m.to_dict()
-    with pytest.raises(ValueError) as caught:
-        m.reconfigured(**learning)
-    assert str(caught.value) == REFUSED.format(2) and "\n" not in str(caught.value)
-    assert m.to_dict() == before
+    data = m.to_dict()
+    assert len(data["learning"]["he"]) == 4
+    one_layer = Machine(**learning).to_dict()
+    assert "he" not in one_layer["learning"]    # a one-layer file is as it was
+
+
+def test_a_file_without_the_hidden_traces_is_refused(tmp_path):
+    from asn.state import StateFileError
+
+    m = Machine(hidden=2, trace=40)
+    m.move_to(30, 30, 30)
+    m.steps(4)
+    path = tmp_path / "m.json"
+    m.save(path)
+    data = json.loads(path.read_text())
+    del data["learning"]["he"]
+    path.write_text(json.dumps(data))
+    with pytest.raises(StateFileError, match="field 'learning' must name e, v, xbar, queue, he"):
+        Machine.restore(path)
+    data["learning"]["he"] = [[0] * 6]
+    path.write_text(json.dumps(data))
+    with pytest.raises(StateFileError, match="field 'he' must hold 2 rows"):
+        Machine.restore(path)
 
 
 @pytest.mark.parametrize("options", [dict(hidden=4, **s) for s in SCHEDULES] + [
@@ -378,14 +428,14 @@ def test_a_shell_session_with_hidden_and_evaluation():
         "50 TRACE !",
         "VERY-SHORT 10 10 10 MOVE-TO 20 STEPS",
     ])
-    assert text.splitlines()[:4] == [
+    assert text.splitlines()[:3] == [
         "OK 4 HIDDEN ! EVERY-K EVALUATION ! 3 EVAL-EVERY !",
         "OK HIDDEN ? EVALUATION ? EVAL-EVERY ?",
         "4 1 3 OK 50 TRACE !",
-        "TRACE 50 REFUSED: " + REFUSED.format(4),
     ]
-    assert f.machine.config == Config(hidden=4, evaluation="every", eval_every=3)
-    m = Machine(hidden=4, evaluation="every", eval_every=3)
+    assert "REFUSED" not in text
+    assert f.machine.config == Config(hidden=4, evaluation="every", eval_every=3, trace=50)
+    m = Machine(hidden=4, evaluation="every", eval_every=3, trace=50)
     m.very_short()
     m.move_to(10, 10, 10)
     m.steps(20)
@@ -413,5 +463,6 @@ def test_the_shell_can_go_from_a_schedule_to_a_hidden_layer_and_back():
                           "0 HIDDEN ! 1 CRITIC ! CRITIC ? HIDDEN ?",
                           "2 HIDDEN ! 5 TRACE !", "HIDDEN ? TRACE ?"])
     assert "6 2 9 OK" in text and "1 0 OK" in text
-    assert "\nTRACE 5 REFUSED: " + REFUSED.format(2) + "\n" in text and text.endswith("2 0 OK \n")
-    assert f.machine.config == Config(evaluation="goal", goal_radius=9, critic=True, hidden=2)
+    assert "REFUSED" not in text and text.endswith("2 5 OK \n")
+    assert f.machine.config == Config(evaluation="goal", goal_radius=9, critic=True, hidden=2,
+                                      trace=5)

@@ -34,16 +34,17 @@ def test_obstacle_with_learning(seed):
 @pytest.mark.parametrize(
     "learning", [{"critic": True, "trace": 1}, {"trace": 50}, {"evaluation": "every", "trace": 9}]
 )
-def test_a_hidden_layer_with_learning_is_refused(learning):
-    message = "hidden must be 0 with traces"
-    with pytest.raises(ValueError, match=message):
-        Machine(hidden=3, **learning)
-    with pytest.raises(ValueError, match=message):
-        GeneralBatch([1, 2], (10, 10, 10), hidden=3, **learning)
-    m = Machine(hidden=3)
-    with pytest.raises(ValueError, match=message):
-        m.reconfigured(**learning)
-    assert m.config.hidden == 3 and not m.config.learns_otherwise
+def test_a_hidden_layer_with_traces_and_the_wall(learning):
+    """Both layers' traces with the obstacle: Batch as Machine."""
+    options = {"hidden": 3, "obstacle": [[15, 25], [-40, 40], [-40, 40]], **learning}
+    run = random_run(random.Random(7), options, 3)
+    b, ms = batch(run, options, chunk=2), machines(run, options)
+    run_both(b, ms, 60)
+    assert_same_learning(b, ms)
+    for k, m in enumerate(ms):
+        assert b.hidden_eligibility[k].tolist() == m.learning.he
+        assert b.hidden_weights[k].tolist() == [list(row) for row in m.hidden.w]
+    assert b.hidden_eligibility.any()
 
 
 def test_the_float_goal_region_sees_fractional_positions():

@@ -97,12 +97,18 @@ def criticize(lane, r: np.ndarray) -> np.ndarray:
 
 def update_ws(lane) -> None:
     """UPDATE-WS with traces in cells: e = e delta 100 */ + x y * (100-delta) 100 */."""
+    trace_update(lane, lane.trace_e, lane.w, lane.x, lane.sgn * 100)
+
+
+def trace_update(lane, e: np.ndarray, w: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
+    """One layer's UPDATE-WS with traces, in place: its traces `e` and weights
+    `w` (rows, inputs, k) from its `x` (inputs, k) and `y` (rows, k) in
+    hundredths, with the lane's R and C."""
     delta = lane.config.trace
-    y = (lane.sgn * 100).astype(_I32)
-    xy = lane.x[None, :, :].astype(_I32) * y[:, None, :]
+    xy = x[None, :, :].astype(_I32) * y.astype(_I32)[:, None, :]
     fresh = star_slash(xy, 100 - delta, 100)
-    lane.trace_e[...] = star_slash(lane.trace_e, delta, 100) + fresh
-    lane.w += star_slash(star_slash(lane.trace_e, lane.r, 100), lane.c, 10000)
+    e[...] = star_slash(e, delta, 100) + fresh
+    w += star_slash(star_slash(e, lane.r, 100), lane.c, 10000)
 
 
 # -- float ------------------------------------------------------------------------
@@ -141,7 +147,11 @@ def float_criticize(lane, r: np.ndarray) -> np.ndarray:
 
 def float_update_ws(lane) -> None:
     """UPDATE-WS with traces in float64: e = d e + (1 - d) (x y); w += e R C."""
+    lane.trace_e, lane.w = float_trace_update(lane, lane.trace_e, lane.w, lane.x, lane.y)
+
+
+def float_trace_update(lane, e, w, x, y) -> tuple[np.ndarray, np.ndarray]:
+    """One layer's UPDATE-WS with traces in float64: its new traces and weights."""
     d = lane.config.trace / 100
-    xy = lane.x[None, :, :] * lane.y[:, None, :]
-    lane.trace_e = d * lane.trace_e + (1.0 - d) * xy
-    lane.w = lane.w + lane.trace_e * lane.r * lane.rate
+    e = d * e + (1.0 - d) * (x[None, :, :] * y[:, None, :])
+    return e, w + e * lane.r * lane.rate

@@ -177,6 +177,7 @@ class _Arrays:
     hs: np.ndarray
     hy: np.ndarray
     trace_e: np.ndarray
+    trace_he: np.ndarray
     critic_v: np.ndarray
     critic_xbar: np.ndarray
     delay_queue: np.ndarray
@@ -247,8 +248,10 @@ class GeneralBatch(Batch):
         self.move_to(start)
 
     def _learning_arrays(self, config: Config, n: int, kind) -> None:
-        """The traces, the critic's v and xbar and the delay's queue, zero."""
-        self._trace_e = np.zeros((config.cells if config.trace else 0, config.inputs, n), kind)
+        """Both layers' traces, the critic's v and xbar and the delay's queue, zero."""
+        traced = 1 if config.trace else 0
+        self._trace_e = np.zeros((config.cells * traced, config.output_inputs, n), kind)
+        self._trace_he = np.zeros((config.hidden * traced, config.inputs, n), kind)
         critic_inputs = config.inputs if config.critic else 0
         self._critic_v = np.zeros((critic_inputs, n), kind)
         self._critic_xbar = np.zeros((critic_inputs, n), kind)
@@ -273,7 +276,13 @@ class GeneralBatch(Batch):
         """ZERO-NET: both layers' W X S Y and NSTEPS to zero, and the traces,
         the critic and the queue."""
         super().zero_net()
-        learned = (self._trace_e, self._critic_v, self._critic_xbar, self._delay_queue)
+        learned = (
+            self._trace_e,
+            self._trace_he,
+            self._critic_v,
+            self._critic_xbar,
+            self._delay_queue,
+        )
         for array in (self._hw, self._hx, self._hs, self._hy, *learned):
             array.fill(0)
 
@@ -336,6 +345,10 @@ class GeneralBatch(Batch):
 
     eligibility = property(
         lambda self: np.moveaxis(self._trace_e, 2, 0).astype(_F64 if self.float else np.int64)
+    )
+    hidden_eligibility = property(
+        lambda self: np.moveaxis(self._trace_he, 2, 0).astype(_F64 if self.float else np.int64),
+        doc="The hidden layer's traces, shape (N, hidden, inputs) (empty without both).",
     )
     critic_weights = property(lambda self: self._view(self._critic_v))
     critic_traces = property(lambda self: self._view(self._critic_xbar))
@@ -607,7 +620,8 @@ class _FloatLane(_Arrays):
 
 # -- helpers ------------------------------------------------------------------------
 
-_LEARNED = ("trace_e", "critic_v", "critic_xbar", "delay_queue")  # asn.batch_evaluation's arrays
+_LEARNED = ("trace_e", "trace_he", "critic_v", "critic_xbar", "delay_queue")
+"""asn.batch_evaluation's arrays."""
 _LANE_ARRAYS = (
     *("pos", "vel", "goal", "w", "x", "s", "y", "rnd", "p", "pold", "r"),
     *("c", "std", "stepsize"),
@@ -702,6 +716,10 @@ class _HiddenLane(_Lane):
             self.r[...] = batch_evaluation.reinforcement(self, self.reading)
         else:
             np.subtract(self.pold, self.p, out=self.r)
+        if self.config.trace:  # each layer by its own traces
+            batch_evaluation.trace_update(self, self.trace_he, self.hw, self.hx, self.hy)
+            batch_evaluation.trace_update(self, self.trace_e, self.w, self.x, self.sgn * 100)
+            return
         self.hw[...] = _layer_update(self.hw, self.hx, self.hy, self.r, self.c)
         self.w[...] = _layer_update(self.w, self.x, self.sgn * 100, self.r, self.c)
 
@@ -766,6 +784,14 @@ class _FloatHiddenLane(_FloatLane):
             self.r = batch_evaluation.float_reinforcement(self, reading)
         else:
             self.r = self.pold - self.p  # REINF
+        if self.config.trace:  # each layer by its own traces
+            self.trace_he, self.hw = batch_evaluation.float_trace_update(
+                self, self.trace_he, self.hw, self.hx, self.hy
+            )
+            self.trace_e, self.w = batch_evaluation.float_trace_update(
+                self, self.trace_e, self.w, self.x, self.y
+            )
+            return
         self.hw = self.hw + self.hx[None, :, :] * self.hy[:, None, :] * self.r * self.rate
         self.w = self.w + self.x[None, :, :] * self.y[:, None, :] * self.r * self.rate
 

@@ -74,9 +74,9 @@ The hidden layer and the obstacle
   it is stopped; EVAL is unchanged.
 - A hidden layer goes with every ``evaluation`` schedule and the critic
   (the schedule's R, or the critic's R_hat, drives both layers'
-  UPDATE-WS; the critic reads the encoded inputs, the hidden layer's X).
-  Not built together yet: a hidden layer with ``trace`` (ValueError); the
-  obstacle goes with every option.
+  UPDATE-WS; the critic reads the encoded inputs, the hidden layer's X),
+  and with ``trace`` (each layer has its own traces, asn.evaluation's rule
+  on its own X and Y). The obstacle goes with every option.
 
 >>> Config(hidden=4, obstacle=[[20, 30], [-40, 40], [-40, 40]]).to_dict()["obstacle"]
 [[20, 30], [-40, 40], [-40, 40]]
@@ -235,10 +235,6 @@ class Config:
         """``hidden`` in 0..32; ``obstacle`` None or one (lo, hi) cell pair per joint."""
         _check_int("hidden", self.hidden, 0, MAX_HIDDEN)
         object.__setattr__(self, "hidden", int(self.hidden))
-        if self.hidden and self.trace:
-            raise ValueError(
-                f"hidden must be 0 with traces (not built together yet), not {self.hidden}"
-            )
         if self.obstacle is not None:
             object.__setattr__(self, "obstacle", _box(self.obstacle, self.joints))
 

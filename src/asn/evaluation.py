@@ -121,9 +121,11 @@ def outside(position: Sequence) -> bool:
 class Learning:
     """The state and the arithmetic of one machine's schedule, traces and critic.
 
-    ``e`` (cells x inputs), ``v`` and ``xbar`` (inputs) and ``queue``
-    (``delay`` values, oldest first) are lists: cells, or floats in the
-    float variant. Only the parts the configuration uses are kept.
+    ``e`` (cells x the output layer's inputs), ``he`` (the hidden layer's
+    traces, hidden x inputs, with a hidden layer), ``v`` and ``xbar``
+    (inputs) and ``queue`` (``delay`` values, oldest first) are lists:
+    cells, or floats in the float variant. Only the parts the configuration
+    uses are kept.
     """
 
     def __init__(self, config: Config):
@@ -136,27 +138,32 @@ class Learning:
         """ZERO-NET's share: traces, critic weights and the queue to zero."""
         config, zero = self.config, (0.0 if self.float else 0)
         # cells, or floats in the float variant
-        self.e: list[list[Any]] = (
-            [[zero] * config.inputs for _ in range(config.cells)] if config.trace else []
-        )
+        self.e: list[list[Any]] = _traces(config, config.cells, config.output_inputs, zero)
+        self.he: list[list[Any]] = _traces(config, config.hidden, config.inputs, zero)
         self.v: list[Any] = [zero] * config.inputs if config.critic else []
         self.xbar: list[Any] = [zero] * config.inputs if config.critic else []
         self.queue: list[Any] = [zero] * config.delay if config.evaluation == "delayed" else []
 
     def snapshot(self) -> tuple:
-        return ([row[:] for row in self.e], self.v[:], self.xbar[:], self.queue[:])
+        e, he = ([row[:] for row in rows] for rows in (self.e, self.he))
+        return (e, self.v[:], self.xbar[:], self.queue[:], he)
 
     def restore(self, saved: tuple) -> None:
-        self.e, self.v, self.xbar, self.queue = saved
+        self.e, self.v, self.xbar, self.queue, self.he = saved
 
     def to_dict(self) -> dict[str, Any]:
-        """The state as JSON lists (the parts in use; copies)."""
-        e, v, xbar, queue = self.snapshot()
-        return {"e": e, "v": v, "xbar": xbar, "queue": queue}
+        """The state as JSON lists (the parts in use; copies); "he" only
+        with a hidden layer and traces."""
+        e, v, xbar, queue, he = self.snapshot()
+        data = {"e": e, "v": v, "xbar": xbar, "queue": queue}
+        if self.config.hidden and self.config.trace:
+            data["he"] = he
+        return data
 
     def load(self, data: dict[str, Any]) -> None:
         """Take the fields :meth:`to_dict` gave (already checked)."""
         self.e = [list(row) for row in data["e"]]
+        self.he = [list(row) for row in data.get("he", [])]
         self.v, self.xbar, self.queue = (list(data[k]) for k in ("v", "xbar", "queue"))
 
     # -- REINF -----------------------------------------------------------------
@@ -218,21 +225,30 @@ class Learning:
         return r_hat
 
     # -- UPDATE-WS with traces -------------------------------------------------
-    def update_ws(self, w: list, x: Sequence, y: Sequence, r, c: int) -> None:
-        """e = delta e + (1 - delta) y x, then w += e R C (in place)."""
+    def update_ws(
+        self, w: list, x: Sequence, y: Sequence, r, c: int, e: list | None = None
+    ) -> None:
+        """e = delta e + (1 - delta) y x, then w += e R C (in place); `e` is
+        the output layer's traces unless given (the hidden layer's ``he``)."""
         delta = self.config.trace
+        e = self.e if e is None else e
         if self.float:
             d, rate = delta / 100, c / 10**4
-            for wj, ej, yj in zip(w, self.e, y, strict=True):
+            for wj, ej, yj in zip(w, e, y, strict=True):
                 for i, xi in enumerate(x):
                     ej[i] = d * ej[i] + (1.0 - d) * (xi * yj)
                     wj[i] += ej[i] * r * rate
             return
-        for wj, ej, yj in zip(w, self.e, y, strict=True):
+        for wj, ej, yj in zip(w, e, y, strict=True):
             for i, xi in enumerate(x):
                 fresh = star_slash(mul(xi, yj), 100 - delta, 100)
                 ej[i] = add(star_slash(ej[i], delta, 100), fresh)
                 wj[i] = add(wj[i], star_slash(star_slash(ej[i], r, 100), c, 10000))
+
+
+def _traces(config: Config, rows: int, columns: int, zero) -> list[list[Any]]:
+    """A layer's traces, rows x columns of `zero`; none without ``trace``."""
+    return [[zero] * columns for _ in range(rows)] if config.trace else []
 
 
 def _dot(v: Sequence[float], x: Sequence[float]) -> float:

@@ -35,8 +35,10 @@ equations:
   the goal, delayed) that one R is the schedule's, and TRACES runs only on
   the steps the schedule reads, as in the one-layer machine. With the
   critic it is R_hat, the critic's inputs being the encoded inputs (the
-  hidden layer's X, not the hidden Y). Traces (``trace``) are not built
-  with a hidden layer yet.
+  hidden layer's X, not the hidden Y). With traces (``trace``) each layer
+  keeps its own, e of the hidden elements (hidden x inputs, on the hidden
+  X and Y) and of the output cells (cells x hidden, on the hidden Y as X),
+  both by :mod:`asn.evaluation`'s rule with the one R.
 - The float variant: both layers are :class:`asn.network.FloatNetwork`;
   the hidden Y is -1.0, 0.0 or 1.0.
 

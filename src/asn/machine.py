@@ -303,8 +303,11 @@ class Machine:
     def update_ws(self) -> None:
         """UPDATE-WS: every weight by X, Y, R and C (the hidden layer's first;
         the output layer's by the traces' e with ``trace``)."""
-        if self.hidden is not None:
-            self.hidden.update_ws(self.r, self.c, self._tracer())
+        layer = self.hidden
+        if layer is not None and self.config.trace:
+            self._learned.update_ws(layer.w, layer.x, layer.y, self.r, self.c, self._learned.he)
+        elif layer is not None:
+            layer.update_ws(self.r, self.c, self._tracer())
         net = self.network
         if self.config.trace:
             self._learned.update_ws(net.w, net.x, net.y, self.r, self.c)

@@ -87,7 +87,7 @@ def machine_to_dict(
     if config is not None:
         data.update(config=dict(config), velocity=velocity, a=a)
     if learning is not None:
-        data["learning"] = {name: learning[name] for name in LEARNING}
+        data["learning"] = {name: learning[name] for name in LEARNING if name in learning}
     if hidden is not None:
         data["hidden"] = dict(hidden)
     return data
@@ -200,27 +200,37 @@ def _hidden(data: dict, config: Config, values) -> dict | None:
     return fields
 
 
-LEARNING = ("e", "v", "xbar", "queue")
+LEARNING = ("e", "v", "xbar", "queue", "he")
+"""The "learning" fields; "he" (the hidden layer's traces) only with a hidden layer and traces."""
 
 
 def _learning(data: dict, config: Config, values) -> dict:
     """The "learning" fields: the sizes the configuration's options give."""
     learning: Any = data.get("learning")
+    names = LEARNING if config.hidden and config.trace else LEARNING[:-1]
     _check(
-        isinstance(learning, dict) and set(learning) == set(LEARNING),
-        "field 'learning' must name " + ", ".join(LEARNING),
+        isinstance(learning, dict) and set(learning) == set(names),
+        "field 'learning' must name " + ", ".join(names),
     )
-    rows = config.cells if config.trace else 0
-    e = learning["e"]
-    _check(isinstance(e, list) and len(e) == rows, f"field 'e' must hold {rows} rows")
     inputs = config.inputs if config.critic else 0
     delay = config.delay if config.evaluation == "delayed" else 0
-    return {
-        "e": [values({"e": row}, "e", config.inputs) for row in e],
+    fields = {
+        "e": _trace_rows(learning, "e", config.cells, config.output_inputs, config, values),
         "v": values(learning, "v", inputs),
         "xbar": values(learning, "xbar", inputs),
         "queue": values(learning, "queue", delay),
     }
+    if "he" in names:
+        fields["he"] = _trace_rows(learning, "he", config.hidden, config.inputs, config, values)
+    return fields
+
+
+def _trace_rows(learning: dict, name: str, rows: int, columns: int, config: Config, values):
+    """A layer's traces: `rows` rows of `columns` values (no rows without traces)."""
+    rows = rows if config.trace else 0
+    e = learning[name]
+    _check(isinstance(e, list) and len(e) == rows, f"field '{name}' must hold {rows} rows")
+    return [values({name: row}, name, columns) for row in e]
 
 
 def _config(data: dict) -> Config:
