@@ -466,3 +466,20 @@ def test_the_shell_can_go_from_a_schedule_to_a_hidden_layer_and_back():
     assert "REFUSED" not in text and text.endswith("2 5 OK \n")
     assert f.machine.config == Config(evaluation="goal", goal_radius=9, critic=True, hidden=2,
                                       trace=5)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_random_configurations_with_both_layers_traced(seed):
+    """Shorter runs, every one traced: fixed, and float every third."""
+    rng = random.Random(77_000 + seed)
+    arithmetic = "float" if seed % 3 == 2 else "fixed"
+    options = {**hidden_schedule_options(rng, arithmetic), "trace": rng.randint(1, 99)}
+    run = random_run(rng, options, rng.randint(1, 4))
+    b = batch(run, options, chunk=rng.choice([1, 2, 4096]))
+    ms = machines(run, options)
+    for n in (rng.randint(20, 60), rng.randint(1, 9)):
+        b.steps(n)
+        for m in ms:
+            m.steps(n)
+        assert_same_layers(b, ms)
+    assert b.hidden_eligibility.any() and b.eligibility.any()
