@@ -483,3 +483,21 @@ def test_random_configurations_with_both_layers_traced(seed):
             m.steps(n)
         assert_same_layers(b, ms)
     assert b.hidden_eligibility.any() and b.eligibility.any()
+
+
+@pytest.mark.parametrize("arithmetic", ["fixed", "float"])
+def test_a_zero_action_adds_nothing_to_either_trace(arithmetic):
+    """STD 0 and zero weights: every S + noise is 0, so every Y is 0 and the
+    traces stay 0 (x y is 0 however large x is), in the batch as in Machine."""
+    options = {"hidden": 3, "trace": 40, "arithmetic": arithmetic}
+    b = GeneralBatch([5, 6], (30, -30, 30), std=0, **options)
+    b.steps(3)
+    m = Machine(5, std=0, **options)
+    m.move_to(30, -30, 30)
+    m.steps(3)
+    assert list(m.hidden.y) == [0, 0, 0] and list(m.network.y) == [0, 0, 0]
+    assert m.learning.he == [[0] * 6] * 3 and m.learning.e == [[0] * 3] * 3
+    for k in range(2):
+        assert b.hidden_eligibility[k].tolist() == m.learning.he
+        assert b.eligibility[k].tolist() == m.learning.e
+        assert b.hidden_weights[k].tolist() == [list(row) for row in m.hidden.w]
