@@ -578,19 +578,8 @@ class _FloatLane(_Arrays):
 
     def run(self, n: int, every: int, out, lo: int, hi: int) -> None:
         config = self.config
-        dist, after = dist_table()
         for t in range(1, n + 1):
-            self.x = encoders.encode_float(config, self.pos, self.goal, self.vel)  # SENSE
-            total = self.w[:, 0] * self.x[0]  # CALC-ACT, in index order
-            for i in range(1, config.inputs):
-                total = total + self.w[:, i] * self.x[i]
-            self.s = total
-            noise = np.empty_like(total)
-            for j in range(config.cells):
-                noise[j] = (dist[self.rnd] - 400) * 1.22 * self.std / 1e4
-                self.rnd = after[self.rnd]
-            activation = total + noise
-            self.y = np.sign(activation)
+            activation = self._calc_act()  # SENSE, CALC-ACT
             start = self.pos
             self.pos, self.vel = act_float(
                 config, self.pos, self.vel, self.y, activation, self.stepsize
@@ -606,16 +595,38 @@ class _FloatLane(_Arrays):
             if every and t % every == 0:
                 record_row(self, out, t // every - 1, lo, hi)
 
-    def _learn_net(self, reading: bool) -> None:
-        """REINF and UPDATE-WS (asn.evaluation's with its options)."""
+    def _calc_act(self) -> np.ndarray:
+        """SENSE and CALC-ACT: X, S and Y; the activation S + noise."""
+        self.x = encoders.encode_float(self.config, self.pos, self.goal, self.vel)
+        self.s, activation = self._layer(self.w, self.x)
+        self.y = np.sign(activation)
+        return activation
+
+    def _layer(self, w, x) -> tuple[np.ndarray, np.ndarray]:
+        """S = sum_i w_ji x_i in index order, and S + the noise (RND moved)."""
+        dist, after = dist_table()
+        total = w[:, 0] * x[0]
+        for i in range(1, x.shape[0]):
+            total = total + w[:, i] * x[i]
+        noise = np.empty_like(total)
+        for j in range(w.shape[0]):
+            noise[j] = (dist[self.rnd] - 400) * 1.22 * self.std / 1e4
+            self.rnd = after[self.rnd]
+        return total, total + noise
+
+    def _reinf(self, reading: bool) -> None:
+        """REINF: R = POLD - P, or asn.evaluation's R with its options."""
         if self.config.learns_otherwise:
             self.r = batch_evaluation.float_reinforcement(self, reading)
         else:
-            self.r = self.pold - self.p  # REINF
+            self.r = self.pold - self.p
+
+    def _learn_net(self, reading: bool) -> None:
+        """LEARN-NET: REINF, then UPDATE-WS (by the traces with ``trace``)."""
+        self._reinf(reading)
         if self.config.trace:
             return batch_evaluation.float_update_ws(self)
-        change = self.x[None, :, :] * self.y[:, None, :] * self.r * self.rate
-        self.w = self.w + change  # UPDATE-WS
+        self.w = self.w + self.x[None, :, :] * self.y[:, None, :] * self.r * self.rate
 
 
 # -- helpers ------------------------------------------------------------------------
@@ -754,37 +765,20 @@ class _FloatHiddenLane(_FloatLane):
         for name in _HIDDEN_NAMES:
             getattr(b, "_" + name)[..., lo:hi] = getattr(self, name)
 
-    def run(self, n: int, every: int, out, lo: int, hi: int) -> None:
-        config = self.config
-        for t in range(1, n + 1):
-            self.hx = encoders.encode_float(config, self.pos, self.goal, self.vel)  # SENSE
-            self.hs, active = self._layer(self.hw, self.hx)  # CALC-ACT: hidden, then output
-            self.hy = np.sign(active)
-            self.x = self.hy
-            self.s, activation = self._layer(self.w, self.x)
-            self.y = np.sign(activation)
-            start = self.pos
-            self.pos, self.vel = act_float(
-                config, self.pos, self.vel, self.y, activation, self.stepsize
-            )  # ACT
-            if config.obstacle is not None:
-                self.pos, self.vel = block_array(config.obstacle, start, self.pos, self.vel)
-            error = self.pos - self.goal  # EVAL
-            self.p = _sum_in_order(error * error)
-            reading = reads(config, cell(self.start + t))
-            self._learn_layers(reading)
-            if reading:
-                self.pold = self.p  # TRACES
-            if every and t % every == 0:
-                record_row(self, out, t // every - 1, lo, hi)
+    def _calc_act(self) -> np.ndarray:
+        """SENSE and CALC-ACT: the hidden elements, their Y as the output X, the output cells."""
+        self.hx = encoders.encode_float(self.config, self.pos, self.goal, self.vel)
+        self.hs, active = self._layer(self.hw, self.hx)
+        self.hy = np.sign(active)
+        self.x = self.hy
+        self.s, activation = self._layer(self.w, self.x)
+        self.y = np.sign(activation)
+        return activation
 
-    def _learn_layers(self, reading: bool) -> None:
-        """REINF (the schedule's R with another evaluation), then UPDATE-WS on both layers."""
-        if self.config.learns_otherwise:
-            self.r = batch_evaluation.float_reinforcement(self, reading)
-        else:
-            self.r = self.pold - self.p  # REINF
-        if self.config.trace:  # each layer by its own traces
+    def _learn_net(self, reading: bool) -> None:
+        """REINF, then UPDATE-WS on both layers with the one R (by each layer's traces)."""
+        self._reinf(reading)
+        if self.config.trace:
             self.trace_he, self.hw = batch_evaluation.float_trace_update(
                 self, self.trace_he, self.hw, self.hx, self.hy
             )
@@ -794,15 +788,3 @@ class _FloatHiddenLane(_FloatLane):
             return
         self.hw = self.hw + self.hx[None, :, :] * self.hy[:, None, :] * self.r * self.rate
         self.w = self.w + self.x[None, :, :] * self.y[:, None, :] * self.r * self.rate
-
-    def _layer(self, w, x) -> tuple[np.ndarray, np.ndarray]:
-        """S = sum_i w_ji x_i in index order, and S + the noise (RND moved)."""
-        dist, after = dist_table()
-        total = w[:, 0] * x[0]
-        for i in range(1, x.shape[0]):
-            total = total + w[:, i] * x[i]
-        noise = np.empty_like(total)
-        for j in range(w.shape[0]):
-            noise[j] = (dist[self.rnd] - 400) * 1.22 * self.std / 1e4
-            self.rnd = after[self.rnd]
-        return total, total + noise
