@@ -72,6 +72,29 @@ static void plant(const double *k, double *s, int action)
     s[0] = x; s[1] = x_dot; s[2] = theta; s[3] = theta_dot;
 }
 
+/* A step's trial bookkeeping, c as in pole_run: count the step; at a failure
+   record the trial's length, restart the cart at rest in start_box and forget
+   the boxes seen; at the cap fill the trials left with it; then the next box. */
+static void end_step(long *c, long *lengths, long trials, long cap, long next_box,
+                     int terminal, double *s, long *seen, long *flag)
+{
+    c[2] += 1;
+    if (terminal) {
+        lengths[c[1]] = c[2];
+        c[1] += 1;
+        c[2] = 0;
+        s[0] = s[1] = s[2] = s[3] = 0.0;
+        for (long j = 0; j < c[4]; j++) flag[seen[j]] = 0;
+        c[4] = 0;
+    }
+    if (c[2] >= cap) {
+        for (long t = c[1]; t < trials; t++) lengths[t] = cap;
+        c[3] = 1;
+    }
+    if (c[1] >= trials) c[3] = 1;
+    c[0] = next_box;
+}
+
 /* learner: 0 ase-ace, 1 ase, 2 q, 3 random.  c: box, trial, steps, done,
    and the count of boxes in `seen` (the boxes visited since the last failure:
    every other box has a zero trace, so the sums over boxes skip them and
@@ -131,22 +154,7 @@ long pole_run(int learner, const double *k, const double *draws, long rows, int 
             double old = q[2 * b + a];
             q[2 * b + a] = old + k[ALPHAQ] * (target - old);
         }
-        c[2] += 1;
-        if (terminal) {
-            lengths[c[1]] = c[2];
-            c[1] += 1;
-            c[2] = 0;
-            s[0] = s[1] = s[2] = s[3] = 0.0;
-            for (long j = 0; j < c[4]; j++) flag[seen[j]] = 0;
-            c[4] = 0;
-            nb = start_box;
-        }
-        if (c[2] >= cap) {
-            for (long t = c[1]; t < trials; t++) lengths[t] = cap;
-            c[3] = 1;
-        }
-        if (c[1] >= trials) c[3] = 1;
-        c[0] = nb;
+        end_step(c, lengths, trials, cap, terminal ? start_box : nb, terminal, s, seen, flag);
     }
 #if defined(__SSE2__)
     _mm_setcsr(csr);
@@ -208,22 +216,7 @@ long pole_run_fixed(int learner, const double *k, const long *fk, const int16_t 
             w[i] = wrap((long)w[i] + star_e(ar, e[i], fk[DW_K], fk[DW_P]));
             e[i] = terminal ? 0 : star_e(e[i], fk[DELTA_], fk[ED_K], fk[ED_P]);
         }
-        c[2] += 1;
-        if (terminal) {
-            lengths[c[1]] = c[2];
-            c[1] += 1;
-            c[2] = 0;
-            s[0] = s[1] = s[2] = s[3] = 0.0;
-            for (long j = 0; j < c[4]; j++) flag[seen[j]] = 0;
-            c[4] = 0;
-            nb = start_box;
-        }
-        if (c[2] >= cap) {
-            for (long t = c[1]; t < trials; t++) lengths[t] = cap;
-            c[3] = 1;
-        }
-        if (c[1] >= trials) c[3] = 1;
-        c[0] = nb;
+        end_step(c, lengths, trials, cap, terminal ? start_box : nb, terminal, s, seen, flag);
     }
     return r;
 }
