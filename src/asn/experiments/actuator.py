@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from ..census import APPENDIX_A
 from ..config import ACTUATORS, Config
-from .common import curve_figures, figure_columns, figure_header, session_figures, sessions, states
+from .common import curve_figures, figure_table, session_figures, sessions, states
 
 __all__ = ["run", "format_table", "CURVE_EVERY", "SESSION"]
 
@@ -47,11 +47,8 @@ def run(count: int | None = None, **job) -> dict:
 
 def format_table(document: dict) -> str:
     """The printed table: one line per mode."""
-    steps = document["session"]["learn_steps"]
-    lines = [
+    title = (
         f"actuator modes on Appendix A's task, {document['states']:,} RND states "
-        "(medians; frozen: 5 runs of 100 steps per state)",
-        f"{'mode':<13}" + figure_header(steps),
-    ]
-    lines += [f"{row['actuator']:<13}" + figure_columns(row, steps) for row in document["rows"]]
-    return "\n".join(lines) + "\n"
+        "(medians; frozen: 5 runs of 100 steps per state)"
+    )
+    return figure_table(document, title, "mode", "actuator", 13)

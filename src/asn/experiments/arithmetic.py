@@ -17,8 +17,7 @@ from ..census import APPENDIX_A
 from ..config import ARITHMETICS, Config
 from .common import (
     curve_figures,
-    figure_columns,
-    figure_header,
+    figure_table,
     session_figures,
     sessions,
     states,
@@ -68,19 +67,18 @@ def paired(fixed: dict, floating: dict) -> dict:
 
 def format_table(document: dict) -> str:
     """The printed table: one line per arithmetic, then the paired figures."""
-    steps = document["session"]["learn_steps"]
-    lines = [
+    title = (
         f"fixed point against float64 on Appendix A's task, "
-        f"{document['states']:,} RND states (medians)",
-        f"{'arithmetic':<12}" + figure_header(steps),
-    ]
-    lines += [f"{row['arithmetic']:<12}" + figure_columns(row, steps) for row in document["rows"]]
+        f"{document['states']:,} RND states (medians)"
+    )
+    table = figure_table(document, title, "arithmetic", "arithmetic", 12)
     p = document["paired"]
-    if p is not None:
-        lines.append(
-            f"state by state after {steps[-1]:,} steps: float closer "
-            f"{p['float_closer']:.0%}, farther {p['float_farther']:.0%}, level "
-            f"{p['level']:.0%}; median difference "
-            f"{p['learned_difference']['median']:+.2f}"
-        )
-    return "\n".join(lines) + "\n"
+    if p is None:
+        return table
+    steps = document["session"]["learn_steps"]
+    return table + (
+        f"state by state after {steps[-1]:,} steps: float closer "
+        f"{p['float_closer']:.0%}, farther {p['float_farther']:.0%}, level "
+        f"{p['level']:.0%}; median difference "
+        f"{p['learned_difference']['median']:+.2f}\n"
+    )

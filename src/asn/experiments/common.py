@@ -375,3 +375,12 @@ def figure_columns(row: dict, checkpoints: Sequence[int]) -> str:
         f"{f['stopped']:>9.0%}{f['oscillating']:>8.0%}{f['cycle']:>7.0%}"
         f"{f['unsettled']:>8.0%}"
     )
+
+
+def figure_table(document: dict, title: str, column: str, key: str, width: int) -> str:
+    """A printed table of session figures: `title`, then the header under
+    `column` and a line per row, each named by its `key`, in `width` columns."""
+    steps = document["session"]["learn_steps"]
+    lines = [title, f"{column:<{width}}" + figure_header(steps)]
+    lines += [f"{row[key]:<{width}}" + figure_columns(row, steps) for row in document["rows"]]
+    return "\n".join(lines) + "\n"

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from ..census import APPENDIX_A
 from ..config import Config
-from .common import curve_figures, figure_columns, figure_header, session_figures, sessions, states
+from .common import curve_figures, figure_table, session_figures, sessions, states
 
 __all__ = ["run", "format_table", "CONDITIONS", "CURVE_EVERY", "EVERY", "RADIUS", "TRACE"]
 
@@ -76,11 +76,8 @@ def run(count: int | None = None, **job) -> dict:
 
 def format_table(document: dict) -> str:
     """The printed table: one line per condition."""
-    steps = document["session"]["learn_steps"]
-    lines = [
+    title = (
         f"infrequent evaluation and the critic on Appendix A's task, "
-        f"{document['states']:,} RND states (medians; frozen: 5 runs of 100 steps per state)",
-        f"{'condition':<28}" + figure_header(steps),
-    ]
-    lines += [f"{row['condition']:<28}" + figure_columns(row, steps) for row in document["rows"]]
-    return "\n".join(lines) + "\n"
+        f"{document['states']:,} RND states (medians; frozen: 5 runs of 100 steps per state)"
+    )
+    return figure_table(document, title, "condition", "condition", 28)
