@@ -78,3 +78,12 @@ def test_the_conditions():
     assert c["goal only"] == Config(evaluation="goal", goal_radius=5)
     assert sum(config.critic for config in c.values()) == 5
     assert sum(config.trace == 90 for config in c.values()) == 4
+
+
+def test_the_condition_column_is_28_wide(capsys):
+    """Names up to 28 characters, then the figures: `d@20` right in 8."""
+    _, out, _ = _run([], capsys)
+    header, *rows = out.splitlines()[1:]
+    assert header[:36] == "condition" + " " * 19 + "    d@20"
+    for row, name in zip(rows, critic.CONDITIONS, strict=True):
+        assert row[:28] == f"{name:<28}" and row[28:36].strip() and row[28] == " "
