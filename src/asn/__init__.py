@@ -12,10 +12,10 @@ A bit-exact port of the FORTH listing (Appendix B of the 1982 report):
 from importlib import metadata as _metadata
 
 from asn.appendix.recover import recover_rnd
-from asn.core.fixedpoint import Random
+from asn.cells import Random
 from asn.core.machine import APPENDIX_A_RND, Machine
 from asn.core.network import Exponents, Network
-from asn.core.plant import CartesianManipulator, Plant
+from asn.core.plant import CartesianManipulator, Plant, PlantError
 from asn.core.state import StateFileError
 
 __all__ = [
@@ -24,6 +24,7 @@ __all__ = [
     "Network",
     "Exponents",
     "Plant",
+    "PlantError",
     "CartesianManipulator",
     "recover_rnd",
     "StateFileError",

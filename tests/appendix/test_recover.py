@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from asn import Machine, recover_rnd
-from asn.appendix.recover import recover_rnd_scalar
+from support.recover import recover_rnd_scalar
 
 
 def printed_positions(rnd, start, steps, *, c=100, std=200, goal=(0, 0, 0), stepsize=1):

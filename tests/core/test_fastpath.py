@@ -232,21 +232,3 @@ def test_update_ws_deltas_equal_the_network_word(x, r, c):
             for row, yj in zip(expected, y)
         ]
         assert got == net.w
-
-
-def test_sense_tables_equal_sense_everywhere():
-    from asn.core.encoders import ramps
-
-    xneg, xpos = fastpath._sense_tables()
-    for p in range(-32768, 32768):
-        assert [xneg[p & 0xFFFF], xpos[p & 0xFFFF]] == ramps((p,)), p
-
-
-@pytest.mark.parametrize("std", [0, 200, -200, 32767, -32768, 1])
-def test_gauss_table_equals_gauss(std):
-    from asn.core.fixedpoint import Random
-
-    table, after = fastpath._gauss_table(std), fastpath._dist_tables()[1]
-    for state in range(0, 65536, 97):
-        r = Random(state)
-        assert (table[state], after[state]) == (r.gauss(std), r.state), state

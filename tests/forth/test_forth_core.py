@@ -61,7 +61,7 @@ def printed(*lines):
 
 
 def test_the_forth_room_builds_no_machine_and_imports_no_asn():
-    """Every module of asn.forth imports only cells (fixedpoint), atomic files and itself."""
+    """Every module of asn.forth imports only the cells floor, atomic files and itself."""
     f = Forth()
     assert not hasattr(f, "machine")
     room = Path(forth_module.__file__).parent
@@ -74,7 +74,7 @@ def test_the_forth_room_builds_no_machine_and_imports_no_asn():
             if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("asn")
         }
     outside = {name for name in imported if not name.startswith("asn.forth")}
-    assert outside == {"asn.core.fixedpoint", "asn.files"}
+    assert outside == {"asn.cells", "asn.files"}
     assert {"asn.forth.errors", "asn.forth.reader", "asn.forth.primitives"} <= imported
     assert f.find("MOVE-TO") is None and f.find("STEPS") is None
 

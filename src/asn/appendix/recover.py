@@ -19,8 +19,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from asn.core.fixedpoint import N_STATES
-from asn.core.machine import Machine
+from asn.cells import N_STATES
 
 
 def recover_rnd(
@@ -68,37 +67,10 @@ def _fresh(rnds, start, c, std, goal, stepsize):
     return b
 
 
-def recover_rnd_scalar(
-    start: Sequence[int],
-    positions: Sequence[Sequence[int]],
-    *,
-    c: int = 100,
-    std: int = 200,
-    goal: Sequence[int] = (0, 0, 0),
-    stepsize: int = 1,
-    states: Iterable[int] | None = None,
-) -> list[int]:
-    """:func:`recover_rnd` one scalar :class:`Machine` at a time (slow; a check)."""
-    wanted = [tuple(int(v) for v in p) for p in positions]
-    found = []
-    for rnd in sorted({int(s) % N_STATES for s in (range(N_STATES) if states is None else states)}):
-        m = _fresh_machine(rnd, start, c, std, goal, stepsize)
-        if all(_step(m) == expected for expected in wanted):
-            found.append(rnd)
-    return found
-
-
-def _fresh_machine(rnd, start, c, std, goal, stepsize) -> Machine:
-    m = Machine(rnd, c=c, std=std)
-    m.move_to(*start)
-    m.init()
-    m.set_goal(*goal)
-    m.stepsize = stepsize
-    m.eval()
-    m.traces()
-    return m
-
-
-def _step(m: Machine) -> tuple[int, ...]:
-    m.step()
-    return m.position
+def __getattr__(name: str):
+    if name == "recover_rnd_scalar":
+        raise AttributeError(
+            "asn.appendix.recover.recover_rnd_scalar was a test oracle and lives in the "
+            "tests now (tests/support/recover.py); asn.recover_rnd is the search"
+        )
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

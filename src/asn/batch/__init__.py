@@ -1,8 +1,8 @@
 """N machines at once: the step of :mod:`asn.core.machine` over numpy arrays.
 
 Ports no block of its own: its modules do. :mod:`~asn.batch.arrays` holds
-each listing word over arrays once (cells, `*/` and `*E`, the GAUSS and
-DIST tables, SENSE, CELLNC, ACT with the obstacle, EVAL, REINF,
+each listing word over arrays once (on the cells floor's `*/`, `*E` and
+GAUSS and DIST tables, :mod:`asn.cells`: SENSE, CELLNC, ACT with the obstacle, EVAL, REINF,
 UPDATE-WS, the recording); :class:`Batch` (:mod:`~asn.batch.general`)
 holds N machines' state and steps them on the lane its configuration
 names: the 1982 lane (:mod:`~asn.batch.lane1982`, the census's fast path)
@@ -18,3 +18,25 @@ machine by machine.
 from asn.batch.general import Batch, engine
 
 __all__ = ["Batch", "engine"]
+
+# The names the flat module asn.batch exported before the rooms, and their homes now.
+_MOVED = {
+    "CHUNK": "asn.batch.lane1982",
+    "N_STATES": "asn.cells",
+    "RECORDABLE": "asn.batch.arrays",
+    "gauss_table": "asn.cells.tables",
+    "spread_table": "asn.cells.tables",
+    "exactness": "asn.batch.arrays",
+    "c_float_exact": "asn.batch.arrays",
+    "star_slash": "asn.cells.arrays",
+}
+
+
+def __getattr__(name: str):
+    """An old name of asn.batch, from its new home (which the module's docstring names)."""
+    home = _MOVED.get(name)
+    if home is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+
+    return getattr(importlib.import_module(home), name)

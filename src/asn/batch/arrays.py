@@ -1,10 +1,9 @@
 """The listing's words over arrays of machines, each written once.
 
 Ports, over numpy arrays whose last axis runs over the machines (joints,
-cells or inputs on the first): the cell rules with block 302's `*/` and
-`*E`; block 303's RANDOM, DIST and GAUSS as tables over the 65,536 RND
-states; block 313's SENSE (with CLAMP, and the boxes, tiles and velocity
-ramps of :mod:`asn.core.encoders`), ACT (the four actuators of
+cells or inputs on the first): block 303's GAUSS drawn for a chunk from
+the tables of :mod:`asn.cells.tables`; block 313's SENSE (with CLAMP, and
+the boxes, tiles and velocity ramps of :mod:`asn.core.encoders`), ACT (the four actuators of
 :mod:`asn.core.actuators`, then the obstacle) and EVAL; block 306's REINF
 and UPDATE-WS; and what STEPS records. The 1982 lane
 (:mod:`asn.batch.lane1982`), the general lanes (:mod:`asn.batch.general`,
@@ -12,7 +11,9 @@ and UPDATE-WS; and what STEPS records. The 1982 lane
 fixed-point pole (:mod:`asn.pole.fixed`) call these; none repeats them.
 (Named ``arrays``: :mod:`asn.words` is the listing's vocabulary on FORTH.)
 
-Cells are int16 arrays, whose ``+ - *`` wrap modulo 2**16 as FORTH's do.
+The cell rules (wrap, `*/`, `*E`, CLAMP) are :mod:`asn.cells.arrays`'s and
+the RND tables :mod:`asn.cells.tables`'s, re-exported here under their old
+names. Cells are int16 arrays, whose ``+ - *`` wrap modulo 2**16 as FORTH's do.
 A function that takes ``out`` (or scratch arrays) works in place, so that a
 lane's hot loop allocates nothing; each keeps the scalar word's order.
 
@@ -33,9 +34,17 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from asn.cells.arrays import cell_array, cells, clamp, ramp_pair, star_e, star_slash, wrap
+from asn.cells.tables import (
+    DRAWS,
+    cell_gauss_table,
+    dist_table,
+    gauss_table,
+    spread_packed,
+    spread_table,
+)
 from asn.core.config import RANGE, Config
 from asn.core.encoders import ON, inputs_in_order
-from asn.core.fixedpoint import N_STATES, Random, cell, scaling
 
 __all__ = [
     "DRAWS",
@@ -78,35 +87,11 @@ __all__ = [
 
 _I16, _I32, _F32 = np.int16, np.int32, np.float32
 
-DRAWS = 8  # RANDOMs per DIST (block 303: `8 0 DO`)
 RECORDABLE = ("position", "payoff", "reinforcement", "distance2")
 _SPAN = 2 * RANGE
 
 
-# -- cells --------------------------------------------------------------------
-
-
-def cell_array(values) -> np.ndarray:
-    """:func:`asn.core.fixedpoint.cell` over an array: signed 16-bit values, as int64.
-
-    >>> cell_array([32768, -32769, 65535]).tolist()
-    [-32768, 32767, -1]
-    """
-    values = np.asarray(values, dtype=np.int64)
-    return ((values + 32768) & 65535) - 32768
-
-
-def wrap(values) -> np.ndarray:
-    """Cells as int16: every value wrapped to signed 16 bits."""
-    return cell_array(values).astype(_I16)
-
-
-def cells(values, n: int) -> np.ndarray:
-    """A scalar or one value per machine, as (n,) int16 cells."""
-    array = np.asarray(values, dtype=np.int64)
-    if array.ndim > 1:
-        raise ValueError(f"expected a scalar or one value per machine, got {array.shape}")
-    return wrap(np.broadcast_to(array, (n,))).copy()
+# -- shapes ---------------------------------------------------------------------
 
 
 def joint_rows(values, what: str, joints: int = 3, n: int | None = None) -> np.ndarray:
@@ -135,83 +120,6 @@ def uniform(values: np.ndarray) -> int | None:
     """The one value of a non-empty array, or None if it holds several."""
     first = int(values[0])
     return first if (values == first).all() else None
-
-
-# -- `*/`, `*E` and CLAMP -----------------------------------------------------
-
-
-def star_slash(
-    a,
-    b,
-    d,
-    *,
-    out: np.ndarray | None = None,
-    product: np.ndarray | None = None,
-    scratch: np.ndarray | None = None,
-) -> np.ndarray:
-    """`*/` ( a b d -- a*b/d ) over arrays: the quotient toward zero, as int16 cells.
-
-    The product is formed in int64, or in place in ``product`` (an int32
-    array where a*b + |d| - 1 fits); negative products are moved up by
-    |d| - 1 so that floor division truncates. `d` is a constant, or an array
-    that broadcasts against the product (a divisor per machine); a 0 raises
-    ZeroDivisionError, as the scalar `*/` does.
-
-    >>> star_slash(np.array([300, -25]), 300, 1).tolist()    # wrapped: 90000, -7500
-    [24464, -7500]
-    >>> star_slash(np.array([7, -7]), 1, -2).tolist()
-    [-3, 3]
-    >>> star_slash(np.array([[7, -7, 7]]), 1, np.array([2, 2, -3])).tolist()
-    [[3, -3, -2]]
-    """
-    if np.ndim(d):  # a divisor per machine (the payoff critic's sum of x x 100 */)
-        divisor = np.asarray(d, dtype=np.int64)
-        if not divisor.all():
-            raise ZeroDivisionError("division by zero")
-        b = np.where(divisor < 0, np.negative(b, dtype=np.int64), b)
-        d = np.abs(divisor)
-    elif d == 0:
-        raise ZeroDivisionError("division by zero")
-    elif d < 0:
-        b, d = np.negative(b, dtype=np.int64), -d
-    if product is None:
-        product = np.asarray(np.multiply(np.asarray(a, dtype=np.int64), b, dtype=np.int64))
-    else:
-        np.multiply(a, b, out=product, dtype=product.dtype)
-    if scratch is None:
-        scratch = np.empty_like(product)
-    np.right_shift(product, 8 * product.dtype.itemsize - 1, out=scratch)  # -1 if < 0
-    np.bitwise_and(scratch, d - 1, out=scratch)
-    np.add(product, scratch, out=product)
-    np.floor_divide(product, d, out=product)
-    if out is None:
-        out = np.empty(product.shape, _I16)
-    np.copyto(out, product, casting="unsafe")  # wraps to a cell
-    return out
-
-
-def star_e(a, b, ea: int, eb: int, er: int) -> np.ndarray:
-    """Block 302's `*E` over arrays, exponents fixed (:func:`asn.core.fixedpoint.star_e`).
-
-    >>> star_e([-2166, 38], 100, -2, -4, -2).tolist(), star_e([3], 4, 0, 0, -1).tolist()
-    ([-21, 0], [120])
-    """
-    kind, power = scaling(ea, eb, er)
-    if kind > 0:  # `a b 10^d */`
-        return star_slash(a, b, power)
-    a = np.asarray(a, dtype=np.int64)
-    b = np.asarray(b, dtype=np.int64)
-    if kind == 0:  # `a b *`
-        return wrap(a * b)
-    return wrap(a * cell_array(b * power))  # `a b 10^|d| * *`
-
-
-_LEAST, _MOST = _I16(0), _I16(ON)  # CLAMP's bounds, as cells
-
-
-def clamp(values: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
-    """Block 313's CLAMP over an int16 array: into 0..100."""
-    return np.clip(values, _LEAST, _MOST, out=out)
 
 
 # -- float32 shortcuts, checked against `*/` -----------------------------------
@@ -260,101 +168,7 @@ def c_float_exact(c: int) -> bool:
     return bool(ok.all() and (got.astype(_I16) == want).all())
 
 
-# -- tables over the 65,536 RND states (block 303) -----------------------------
-
-
-@functools.cache
-def dist_table() -> tuple[np.ndarray, np.ndarray]:
-    """DIST (eight `100 CHOOSE`) from each RND state, and the state after it.
-
-    >>> dist, after = dist_table()
-    >>> r = Random(45974); bool(r.dist() == dist[45974]), bool(r.state == after[45974])
-    (True, True)
-    """
-    states = np.arange(N_STATES, dtype=np.int64)
-    dist = np.zeros(N_STATES, dtype=np.int64)
-    for _ in range(DRAWS):
-        states = (states * Random.MULTIPLIER + Random.INCREMENT) & (N_STATES - 1)
-        dist += (states * 100) >> 16  # `100 CHOOSE`
-    for array in (dist, states):
-        array.setflags(write=False)
-    return dist, states
-
-
-@functools.cache
-def spread_table() -> tuple[np.ndarray, np.ndarray]:
-    """GAUSS's first `*/` for each of three cells, from each starting RND state.
-
-    Returns ``(spread, after)``: spread[j, s] is `DIST 400 - 122 100 */` of
-    cell j when CALC-ACT starts from state s (cell j draws RANDOMs 8j+1 to
-    8j+8), and after[s] is RND once all 24 draws are made.
-
-    >>> spread, after = spread_table()
-    >>> r = Random(45974); [r.gauss(100) for _ in range(3)] == spread[:, 45974].tolist()
-    True
-    >>> r.state == int(after[45974])
-    True
-    """
-    dist, after_one = dist_table()
-    states = np.arange(N_STATES, dtype=np.int64)
-    spread = np.empty((3, N_STATES), dtype=_I16)
-    for j in range(3):
-        spread[j] = star_slash(dist[states] - 400, 122, 100)
-        states = after_one[states]
-    after = states.astype(np.uint16)
-    spread.setflags(write=False)
-    after.setflags(write=False)
-    return spread, after
-
-
-def _packed(fields: np.ndarray, after: np.ndarray) -> np.ndarray:
-    """Three int16 fields per state and the state after them, in an int64 each."""
-    packed = np.empty((N_STATES, 4), dtype=_I16)
-    packed[:, :3] = fields.T
-    packed[:, 3] = after.view(_I16)
-    table = packed.view(np.int64).reshape(N_STATES)
-    table.setflags(write=False)
-    return table
-
-
-@functools.lru_cache(maxsize=16)
-def gauss_table(std: int) -> np.ndarray:
-    """The three GAUSS values and the next RND per state, for one STD.
-
-    An int64 per state packing four 16-bit fields: GAUSS of cells 0, 1, 2
-    (`spread STD 100 */`) and the state after CALC-ACT's 24 RANDOMs. One
-    gather replaces 24 sequential draws.
-    """
-    spread, after = spread_table()
-    return _packed(star_slash(spread, cell(std), 100), after)
-
-
-@functools.cache
-def spread_packed() -> np.ndarray:
-    """As :func:`gauss_table`, but the fields are the spreads (for any STD)."""
-    spread, after = spread_table()
-    return _packed(spread, after)
-
-
-@functools.lru_cache(maxsize=16)
-def cell_gauss_table(std: int | None) -> np.ndarray:
-    """GAUSS of one cell and the next RND, packed in an int32 per RND state.
-
-    Entry s is (g << 16) | after: g = `DIST 400 - 122 100 */ STD @ 100 */`
-    (with std None, the spread `DIST 400 - 122 100 */` alone, for any STD)
-    and after the state once its eight draws are made.
-
-    >>> t = cell_gauss_table(200); r = Random(45974)
-    >>> int(t[45974]) >> 16 == r.gauss(200), int(t[45974]) & 0xFFFF == r.state
-    (True, True)
-    """
-    dist, after = dist_table()
-    value = star_slash(dist - 400, 122, 100).astype(np.int64)
-    if std is not None:
-        value = star_slash(value, cell(std), 100).astype(np.int64)
-    table = ((value << 16) | after).astype(_I32)
-    table.setflags(write=False)
-    return table
+# -- GAUSS for a chunk (block 303) -------------------------------------------------
 
 
 class Gauss:
@@ -407,13 +221,6 @@ class Gauss:
 # -- SENSE (block 313) and the encoders ------------------------------------------
 
 
-def _two_ramps(q: np.ndarray, offset: int, out: np.ndarray) -> np.ndarray:
-    """`offset - q` and `offset + q`, interleaved joint by joint into `out`, CLAMPed."""
-    np.subtract(offset, q, out=out[0::2])
-    np.add(q, offset, out=out[1::2])
-    return clamp(out, out=out)
-
-
 class Ramps:
     """SENSE's ramps (block 313) for a chunk of positions (joints, k) int16, in place.
 
@@ -439,7 +246,7 @@ class Ramps:
             np.copyto(q, self.p32, casting="unsafe")  # `*/` wraps to a cell
         else:
             star_slash(pos, 100, 75, out=q, product=self.p32, scratch=self.t32)
-        return _two_ramps(q, 25, out)
+        return ramp_pair(q, 25, out)
 
 
 def ramps(positions) -> np.ndarray:
@@ -450,14 +257,14 @@ def ramps(positions) -> np.ndarray:
     """
     p = wrap(positions)
     out = np.empty((2 * p.shape[0],) + p.shape[1:], _I16)
-    return _two_ramps(star_slash(p, 100, 75), 25, out)
+    return ramp_pair(star_slash(p, 100, 75), 25, out)
 
 
 def velocity_ramps(velocities, limit: int) -> np.ndarray:
     """Two ramps per joint over -limit..limit: `v -50 L */ 50 + CLAMP`, `v 50 L */ 50 + CLAMP`."""
     v = wrap(velocities)
     out = np.empty((2 * v.shape[0],) + v.shape[1:], _I16)
-    return _two_ramps(star_slash(v, 50, limit), 50, out)
+    return ramp_pair(star_slash(v, 50, limit), 50, out)
 
 
 def tiles(positions, tilings: int, n: int) -> np.ndarray:

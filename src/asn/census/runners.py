@@ -17,10 +17,10 @@ from typing import Any
 
 import numpy as np
 
+from asn.cells import N_STATES
 from asn.census.merge import merge
 from asn.census.phases import run_session
 from asn.census.session import APPENDIX_A, Session
-from asn.core.fixedpoint import N_STATES
 
 DEFAULT_CHUNK = 4096  # RND states per task
 

@@ -11,7 +11,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from asn.core.fixedpoint import N_STATES
+from asn.cells import N_STATES
 from asn.core.machine import APPENDIX_A_RND
 
 

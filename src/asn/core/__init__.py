@@ -1,7 +1,7 @@
 """The core: the 1982 program and its options, scalar, knowing no terminal.
 
 Blocks 300-319 of Appendix B as Python: the 16-bit cells and their
-arithmetic (:mod:`~asn.core.fixedpoint`: the one `*/` and `*E`, RANDOM,
+arithmetic (:mod:`~asn.cells`: the one `*/` and `*E`, RANDOM,
 GAUSS, DIST, CLAMP; blocks 302-303), the network (:mod:`~asn.core.network`,
 :mod:`~asn.core.layers`: blocks 304-308), the plant interface and the
 simulated arm (:mod:`~asn.core.plant`: blocks 313-314), the options beyond

@@ -102,8 +102,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+from asn.cells import add, cell, mul, star_slash, sub, ucell
 from asn.core.config import RANGE, Config
-from asn.core.fixedpoint import add, cell, mul, star_slash, sub, ucell
 
 __all__ = ["Learning", "GOAL_PAYOFF", "FAILURE_PAYOFF", "VEXP", "reads"]
 

@@ -6,8 +6,9 @@ listing's exponents (WEXP XEXP SEXP YEXP -2, CEXP -4, PEXP 0) and the
 simulated arm: RANDOM, DIST and GAUSS of block 303, CELLNC and CALC-ACT of
 block 305, REINF and UPDATE-WS of block 306, SENSE with CLAMP, ACT and EVAL
 of block 313. Bit-exact with :class:`asn.core.machine.Machine`'s word-by-word
-step (tests/test_fastpath.py holds them equal); the machine uses it when
-:func:`applies` says so.
+step (tests/core/test_fastpath.py holds them equal); the machine uses it when
+:func:`applies` says so, handing :func:`run` a :class:`State` and taking
+back the state after.
 
 What makes it fast, each exact:
 - SENSE's two ramps of a joint are two 65,536-entry tables, by the joint's
@@ -25,16 +26,39 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from functools import lru_cache
+from typing import NamedTuple
 
-import numpy as np
-
+from asn.cells.scalar import star_slash_each, star_slash_sum
+from asn.cells.tables import dist_table, gauss_by_state, ramp_tables
 from asn.core import printing
-from asn.core.fixedpoint import N_STATES, Random, star_slash
 from asn.core.network import Exponents
 from asn.core.plant import CartesianManipulator
 
 _LISTING_EXPONENTS = Exponents()
-_MASK = N_STATES - 1
+_MASK = 0xFFFF
+
+
+class State(NamedTuple):
+    """What a run of STEPS reads (C, STD, STEPSIZE, the goal) and changes.
+
+    Every value a cell (RND unsigned); W a list of three rows of six, X, S
+    and Y lists, the position a tuple of three.
+    """
+
+    c: int
+    std: int
+    stepsize: int
+    goal: tuple[int, ...]
+    rnd: int
+    p: int
+    pold: int
+    r: int
+    nsteps: int
+    w: list[list[int]]
+    x: list[int]
+    s: list[int]
+    y: list[int]
+    position: tuple[int, ...]
 
 
 def applies(m) -> bool:
@@ -53,82 +77,62 @@ def applies(m) -> bool:
 
 
 @lru_cache(maxsize=1)
-def _dist_tables() -> tuple[list[int], list[int]]:
-    """DIST's sum and the RND state after it, for each of the 65,536 states."""
-    state = np.arange(N_STATES, dtype=np.int64)
-    total = np.zeros(N_STATES, dtype=np.int64)
-    for _ in range(8):
-        state = (state * Random.MULTIPLIER + Random.INCREMENT) & _MASK
-        total += (state * 100) >> 16
-    return total.tolist(), state.tolist()
+def _dist_after() -> list[int]:
+    """The RND state after DIST, for each of the 65,536 states."""
+    return dist_table()[1].tolist()
 
 
 @lru_cache(maxsize=8)
-def _gauss_table(std: int) -> list[int]:
+def _gauss(std: int) -> list[int]:
     """GAUSS with this STD, by the RND state before it."""
-    by_dist = [star_slash(star_slash(d - 400, 122, 100), std, 100) for d in range(801)]
-    dist, _ = _dist_tables()
-    return [by_dist[d] for d in dist]
+    return gauss_by_state(std).tolist()
 
 
 @lru_cache(maxsize=1)
-def _sense_tables() -> tuple[list[int], list[int]]:
-    """SENSE's `p -100 75 */ 25 + CLAMP` and `p 100 75 */ 25 + CLAMP`, by p's cell."""
-    p = (np.arange(N_STATES, dtype=np.int64) + 0x8000) % N_STATES - 0x8000  # cell(u)
-    ramps = []
-    for factor in (-100, 100):
-        product = p * factor
-        quotient = np.sign(product) * (np.abs(product) // 75)
-        wrapped = (quotient + 0x8000) % N_STATES - 0x8000
-        shifted = (wrapped + 25 + 0x8000) % N_STATES - 0x8000
-        ramps.append(np.clip(shifted, 0, 100))
-    return ramps[0].tolist(), ramps[1].tolist()  # entry u: the joint at cell(u)
+def _ramps() -> tuple[list[int], list[int]]:
+    """SENSE's two ramps, by the joint's cell (:func:`asn.cells.tables.ramp_tables`)."""
+    minus, plus = ramp_tables()
+    return minus.tolist(), plus.tolist()
 
 
-def steps(
-    m,
+def run(
+    start: State,
     total: int,
+    write: Callable[[str], object] | None = None,
     should_stop: Callable[[], bool] | None = None,
     progress: Callable[[int, int], None] | None = None,
-) -> None:
-    """`total` passes of STEPS' loop on machine `m`, as Machine.step would.
+    done: list[int] | None = None,
+) -> State:
+    """`total` passes of STEPS' loop from `start`, as Machine.step would; the state after.
 
-    `should_stop` is asked before each step after the first, `progress` told
-    after each. The machine is written once, at the end; on any exception
-    it is brought to the last completed step (a silent rerun from the
-    untouched start) and the exception propagates.
+    `write` (None: silent) takes SHORT's step lines; `should_stop` is asked
+    before each step after the first, `progress` told after each;
+    ``done[0]`` counts the completed steps, so that a caller can rerun that
+    many silently from `start` when an exception propagates.
     """
-    done = [0]
-    write = m.out.write if m.out is not None and m.longv == 0 else None
-    try:
-        final = _run(m, total, write, should_stop, progress, done)
-    except BaseException:
-        if done[0]:
-            _commit(m, _run(m, done[0], None, None, None, [0]))
-        raise
-    _commit(m, final)
-
-
-def _run(m, total, write, should_stop, progress, done) -> tuple:
-    """The loop on local copies of every variable; returns them."""
-    dist_after = _dist_tables()[1]
-    gauss = _gauss_table(m.std)
-    xneg, xpos = _sense_tables()
-    c, stepsize = m.c, m.plant.stepsize
-    gx, gy, gz = m.plant.goal
-    px, py, pz = m.plant.position
-    rnd, p, pold, r, nsteps = m.random.state, m.p, m.pold, m.r, m.nsteps
-    w0, w1, w2 = (list(row) for row in m.network.w)
-    x: tuple[int, ...] = ()
-    s: tuple[int, ...] = ()
-    y: tuple[int, ...] = ()
+    done = [0] if done is None else done
+    dist_after = _dist_after()
+    gauss = _gauss(start.std)
+    xneg, xpos = _ramps()
+    c, stepsize = start.c, start.stepsize
+    gx, gy, gz = start.goal
+    px, py, pz = start.position
+    rnd, p, pold, r, nsteps = start.rnd, start.p, start.pold, start.r, start.nsteps
+    w0, w1, w2 = (list(row) for row in start.w)
+    x: tuple[int, ...] = tuple(start.x)
+    s: tuple[int, ...] = tuple(start.s)
+    y: tuple[int, ...] = tuple(start.y)
     for step in range(total):
         if step and should_stop is not None and should_stop():
             break
         nsteps = nsteps + 1 if nsteps != 0x7FFF else -0x8000  # NSTEPS 1+!
         ux, uy, uz = px & _MASK, py & _MASK, pz & _MASK  # SENSE
         x = (xneg[ux], xpos[ux], xneg[uy], xpos[uy], xneg[uz], xpos[uz])
-        s = (_net(w0, x), _net(w1, x), _net(w2, x))  # CALC-ACT
+        s = (  # CALC-ACT: S_j is the wrapped sum of `W X 100 */`
+            star_slash_sum(w0, x, 100),
+            star_slash_sum(w1, x, 100),
+            star_slash_sum(w2, x, 100),
+        )
         noise0 = gauss[rnd]
         rnd = dist_after[rnd]
         noise1 = gauss[rnd]
@@ -159,16 +163,18 @@ def _run(m, total, write, should_stop, progress, done) -> tuple:
         done[0] = step + 1
         if progress is not None:
             progress(step + 1, total)
-    return (rnd, p, pold, r, nsteps, [w0, w1, w2], list(x), list(s), list(y), (px, py, pz))
-
-
-def _net(w: list[int], x: tuple) -> int:
-    """S_j: the wrapped sum of `W X 100 */` (each term toward zero)."""
-    total = 0
-    for wi, xi in zip(w, x, strict=False):
-        t = wi * xi
-        total += t // 100 if t >= 0 else -(-t // 100)
-    return ((total + 0x8000) & _MASK) - 0x8000
+    return start._replace(
+        rnd=rnd,
+        p=p,
+        pold=pold,
+        r=r,
+        nsteps=nsteps,
+        w=[w0, w1, w2],
+        x=list(x),
+        s=list(s),
+        y=list(y),
+        position=(px, py, pz),
+    )
 
 
 def _sign(total: int) -> int:
@@ -183,23 +189,11 @@ def _deltas(x: tuple, r: int, c: int) -> tuple[list[int], list[int]]:
     `X Y *E` is +-x; `R *E` wraps x*R; `C *E` is `10000 */`. For y = -1.00
     the product wraps from -x*R, which is the negation except at -32768.
     """
-    up, down = [], []
-    for xi in x:
-        a = ((xi * r + 0x8000) & _MASK) - 0x8000
-        t = a * c
-        d = t // 10000 if t >= 0 else -(-t // 10000)
-        up.append(d)
-        down.append(d if a == -0x8000 else -d)
+    a = [((xi * r + 0x8000) & _MASK) - 0x8000 for xi in x]
+    up = star_slash_each(a, c, 10000)
+    down = [d if ai == -0x8000 else -d for ai, d in zip(a, up, strict=False)]
     return up, down
 
 
 def _add(w: list[int], deltas: list[int]) -> list[int]:
     return [((wi + d + 0x8000) & _MASK) - 0x8000 for wi, d in zip(w, deltas, strict=False)]
-
-
-def _commit(m, final: tuple) -> None:
-    """Write the loop's variables back into the machine and the arm."""
-    net = m.network
-    (m.random.state, m.p, m.pold, m.r, m.nsteps, net.w, net.x, net.s, net.y, position) = final
-    m.plant.position = position
-    m.last_position = position

@@ -47,31 +47,19 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import TextIO
 
-import numpy as np
-
-from asn.core import fastpath, layers, printing
-from asn.core.actuators import act as actuate
-from asn.core.actuators import act_float, block
+from asn.cells import Random, cell
+from asn.core import arithmetic, fastpath, layers, persistence, printing
+from asn.core.actuators import block
 from asn.core.config import Config
-from asn.core.encoders import encode, encode_float
 from asn.core.evaluation import VEXP, Learning, reads
-from asn.core.fixedpoint import Random, cell, star_e, sub, ucell
-from asn.core.network import Exponents, FloatNetwork, Network, Tracer
-from asn.core.plant import CartesianManipulator, FloatArm, Plant, PlantError
-from asn.core.state import (
-    StateFileError,
-    machine_from_dict,
-    machine_to_dict,
-    read_state,
-    write_state,
-)
+from asn.core.network import Exponents, Tracer
+from asn.core.persistence import VARIABLES
+from asn.core.plant import CartesianManipulator, Plant, PlantError
+from asn.core.views import MachineViews
 
 APPENDIX_A_RND = 45974  # the one RND state that replays Appendix A
 
 LONG, SHORT, VERY_SHORT = 1, 0, -1  # LONGV's values (block 317)
-
-VARIABLES = ("c", "std", "p", "pold", "r", "nsteps", "longv", "debug")
-"""Block 300's variables, as the machine's attribute names (POLD is pold)."""
 
 
 class _TextTracer(Tracer):
@@ -87,7 +75,7 @@ class _TextTracer(Tracer):
         self._write(printing.d1(value))
 
 
-class Machine:
+class Machine(MachineViews):
     """One FORTH system: network, plant, RND, P, POLD, R, NSTEPS, display mode.
 
     Methods are the listing's words (MOVE-TO is :meth:`move_to`, SHOW-NET
@@ -117,14 +105,14 @@ class Machine:
                 f"joints must be the plant's {_sensed_joints(plant)}, not {config.joints}"
             )
         self.config = config
+        self.arith = arithmetic.for_config(config)
         self.random = Random(rnd)
         self.exps = Exponents()
         self.plant = plant if plant is not None else _arm(config)
         _check_plant(self.plant, config)
         self.velocity = _rest(config)
         self.last_position = self._reading()
-        network = FloatNetwork if self.is_float else Network
-        self.network = network(config.cells, config.output_inputs, self.exps)
+        self.network = self.arith.network(config.cells, config.output_inputs, self.exps)
         self.hidden = layers.hidden_network(config, self.exps)  # None in 1982
         self.learning = Learning(config) if config.learns_otherwise else None
         self.out = out
@@ -139,16 +127,14 @@ class Machine:
 
     # -- cells: every variable is wrapped to 16 bits on store -------------
     def __setattr__(self, name, value):
-        if name in _FLOAT_VARIABLES and self.is_float:
-            value = float(value)
-        elif name in _CELL_VARIABLES:
-            value = cell(int(value))
+        if name in _CELL_VARIABLES:
+            value = self.__dict__["arith"].variable(name, value)
         super().__setattr__(name, value)
 
     @property
     def is_float(self) -> bool:
         """``arithmetic="float"``: P, POLD, R, X, W, S, Y and positions are floats."""
-        return self.__dict__["config"].arithmetic == "float"
+        return self.arith.is_float
 
     # -- output ------------------------------------------------------------
     def _write(self, text: str) -> None:
@@ -169,9 +155,7 @@ class Machine:
     def _reading(self) -> tuple[int, ...]:
         """The plant's joints, checked: a driver's nonsense is a PlantError."""
         position = tuple(self.plant.sense())
-        if self.is_float and all(type(p) is float for p in position):
-            pass
-        elif not position or any(type(p) is not int or cell(p) != p for p in position):
+        if self.arith.bad_reading(position):
             raise PlantError(f"the plant sensed {position!r}, not a cell per joint")
         known = getattr(self, "last_position", position)
         if len(position) != len(known):
@@ -205,17 +189,14 @@ class Machine:
             layers.feed(self.hidden, self.network)
         self.network.calc_act(self.random, self.std, self._tracer())
         if self._long:
-            y = self.network.y
-            shown = _hundredths(y) if self.is_float else [int(v) for v in y]
+            shown = self.arith.shown_row(self.network.y)
             self._write(printing.action_line(shown, self.exps.yexp))
 
     def _encode(self, position: Sequence) -> list:
         """SENSE's coding of the reading, the goal and the velocity (asn.core.encoders)."""
         config = self.config
         goal = self.plant.goal if config.goal_inputs else None
-        if self.is_float:
-            return encode_float(config, list(position), goal, self.velocity).tolist()
-        return encode(config, position, goal, self.velocity)
+        return self.arith.encode(config, position, goal, self.velocity)
 
     def moves(self) -> list:
         """ACT's moves: `I @Y 1 YEXP @ 0 0 *E` for each joint (y itself in float).
@@ -224,25 +205,28 @@ class Machine:
         """
         if self.config.actuator == "variable":
             return list(self.network.a)
-        if self.is_float:
-            return list(self.network.y)
-        yexp = self.exps.yexp
-        return [star_e(int(y), 1, yexp, 0, 0) for y in self.network.y]
+        return self.arith.moves(self.network.y, self.exps.yexp)
 
     def act(self) -> None:
         """ACT: move each joint by its move times STEPSIZE (per the actuator).
 
         The position printed and kept is SENSE's reading moved by the
         listing's own arithmetic (`I @POS move STEPSIZE @ * + I !POS`), in
-        general :func:`asn.core.actuators.act` on it and the velocity.
+        general :func:`asn.core.actuators.act` on it and the velocity. It is
+        worked out once, here: the simulated arm is moved there
+        (:meth:`~asn.core.plant.CartesianManipulator.arrive`), a driver's
+        plant is sent the moves.
         """
         start = self.last_position
         if self._long:
             self._write(printing.act_from(self._shown(start)))
         moves = self.moves()
-        self.plant.act(moves)
-        moved = self._acted(start, moves)
-        self.last_position, self.velocity = block(self.config.obstacle, start, *moved)
+        position, velocity = block(self.config.obstacle, start, *self._acted(start, moves))
+        if isinstance(self.plant, CartesianManipulator):
+            self.plant.arrive(moves, position, velocity)
+        else:
+            self.plant.act(moves)
+        self.last_position, self.velocity = position, velocity
         if self._long:
             self._write(printing.act_to(self._shown(self.last_position)))
 
@@ -264,13 +248,7 @@ class Machine:
 
     def _acted(self, start: tuple, moves: list) -> tuple[tuple, tuple]:
         """The (position, velocity) ACT's arithmetic gives from `start`."""
-        config, stepsize = self.config, self.plant.stepsize
-        if self.is_float:
-            position, velocity = act_float(
-                config, list(start), list(self.velocity), moves, moves, stepsize
-            )
-            return tuple(position.tolist()), tuple(velocity.tolist())
-        return actuate(config, start, self.velocity, moves, moves, stepsize, yexp=0)
+        return self.arith.acted(self.config, start, self.velocity, moves, self.plant.stepsize)
 
     # -- block 306 and 308 -------------------------------------------------
     def reinf(self) -> None:
@@ -280,7 +258,7 @@ class Machine:
         """
         if self.learning is not None:
             return self._learned_reinf()
-        self.r = self.pold - self.p if self.is_float else sub(self.pold, self.p)
+        self.r = self.arith.reinf(self.pold, self.p)
 
     def _learned_reinf(self) -> None:
         """R from the evaluation's schedule, then (with the critic) R_hat.
@@ -302,9 +280,7 @@ class Machine:
         coding = self.config.critic_coding
         if coding is None:
             return self._encode(position)
-        if self.is_float:
-            return encode_float(coding, list(position)).tolist()
-        return encode(coding, position)
+        return self.arith.encode(coding, position)
 
     def update_ws(self) -> None:
         """UPDATE-WS: every weight by X, Y, R and C (the hidden layer's first;
@@ -357,13 +333,11 @@ class Machine:
 
     def _shown(self, position: Sequence) -> tuple:
         """A position as printed: float joints as integers when whole, else to 0.01."""
-        if not self.is_float:
-            return tuple(position)
-        return tuple(int(v) if float(v).is_integer() else round(v, 2) for v in position)
+        return self.arith.shown(position)
 
     def _placed(self, position: Sequence[int]) -> tuple:
         """A placed position as the machine keeps it (floats in float)."""
-        return tuple(float(p) if self.is_float else p for p in position)
+        return self.arith.placed(position)
 
     def set_goal(self, *goal: int) -> None:
         """!GOAL ( GX GY GZ -- )."""
@@ -394,18 +368,14 @@ class Machine:
 
     def _shown_layer(self, layer) -> tuple[list, list, list, list]:
         """A layer's X, W, S and Y as SHOW-NET prints them (hundredths in float)."""
-        x, w, s, y = layer.x, layer.w, layer.s, layer.y
-        if self.is_float:  # shown in hundredths, rounded
-            x, s, y = (_hundredths(v) for v in (x, s, y))
-            w = [_hundredths(row) for row in w]
-        return x, w, s, y
+        return self.arith.shown_layer(layer)
 
     def show_critic(self) -> None:
         """SHOW-NET's extension: the critic's weights v (a V row), with the critic on."""
         if self.learning is None or not self.config.critic:
             return
         v = self.learning.v
-        self._write(printing.critic_row(_units(v) if self.is_float else v, VEXP))
+        self._write(printing.critic_row(self.arith.units(v), VEXP))
 
     def show_state(self) -> None:
         """SHOW-STATE: nothing in VERY-SHORT; the step line; in LONG all."""
@@ -502,12 +472,60 @@ class Machine:
         total = max(1, int(n))
         self.show_prms()
         if fastpath.applies(self):
-            fastpath.steps(self, total, should_stop, progress)
+            self._fast_steps(total, should_stop, progress)
         else:
             self._general_steps(total, should_stop, progress)
         self._write("\n")
         if self.longv < 0:
             self._write(printing.very_short_line(self.nsteps, self._shown(self.last_position)))
+
+    def _fast_steps(self, total: int, should_stop, progress) -> None:
+        """The loop of STEPS fused (:mod:`asn.core.fastpath`): the machine is
+        written once, at the end; on any exception it is brought to the last
+        completed step (a silent rerun from the untouched start)."""
+        start = self._fast_state()
+        write = self.out.write if self.out is not None and self.longv == 0 else None
+        done = [0]
+        try:
+            final = fastpath.run(start, total, write, should_stop, progress, done)
+        except BaseException:
+            if done[0]:
+                self._take_fast_state(fastpath.run(start, done[0]))
+            raise
+        self._take_fast_state(final)
+
+    def _fast_state(self) -> fastpath.State:
+        net, plant = self.network, self._arm
+        return fastpath.State(
+            c=self.c,
+            std=self.std,
+            stepsize=plant.stepsize,
+            goal=tuple(plant.goal),
+            rnd=self.random.state,
+            p=self.p,
+            pold=self.pold,
+            r=self.r,
+            nsteps=self.nsteps,
+            w=net.w,
+            x=net.x,
+            s=net.s,
+            y=net.y,
+            position=tuple(plant.position),
+        )
+
+    def _take_fast_state(self, state: fastpath.State) -> None:
+        """The fused loop's variables, into the machine and the arm."""
+        net = self.network
+        self.random.state = state.rnd
+        self.p, self.pold, self.r, self.nsteps = state.p, state.pold, state.r, state.nsteps
+        net.w, net.x, net.s, net.y = state.w, state.x, state.s, state.y
+        self._arm.position = self.last_position = state.position
+
+    @property
+    def _arm(self) -> CartesianManipulator:
+        """The simulated arm the fused step runs on (:func:`asn.core.fastpath.applies`)."""
+        assert isinstance(self.plant, CartesianManipulator)
+        return self.plant
 
     def _general_steps(self, total: int, should_stop, progress) -> None:
         """The loop of STEPS, one word at a time."""
@@ -576,203 +594,38 @@ class Machine:
             self.std = saved_std
         return shown
 
-    # -- the Python API's views --------------------------------------------
-    @property
-    def rnd(self) -> int:
-        """RND as an unsigned 16-bit state."""
-        return self.random.state
-
-    @rnd.setter
-    def rnd(self, value: int) -> None:
-        self.random.state = ucell(int(value))
-
-    @property
-    def stepsize(self) -> int:
-        return self.plant.stepsize
-
-    @stepsize.setter
-    def stepsize(self, value: int) -> None:
-        self.plant.stepsize = cell(int(value))
-
-    @property
-    def position(self) -> tuple[int, ...]:
-        """The joints as the plant reports them now (one round trip).
-
-        Read only: MOVE-TO (:meth:`move_to`) places the arm.
-        """
-        return tuple(self.plant.sense())
-
-    @property
-    def goal(self) -> tuple[int, ...]:
-        return tuple(self.plant.goal)
-
-    @property
-    def weights(self) -> np.ndarray:
-        """w_ji in hundredths, shape (cells, inputs); a copy."""
-        return np.array(self.network.w, dtype=np.int64)
-
-    @weights.setter
-    def weights(self, value) -> None:
-        array = np.asarray(value)
-        net = self.network
-        if array.shape != (net.cells, net.inputs):
-            raise ValueError(f"weights must have shape {(net.cells, net.inputs)}")
-        net.w = [[cell(int(v)) for v in row] for row in array]
-
-    @property
-    def hidden_weights(self) -> np.ndarray | None:
-        """The hidden layer's w_hi, shape (hidden, inputs); a copy; None without one."""
-        if self.hidden is None:
-            return None
-        return np.array(self.hidden.w, dtype=np.float64 if self.is_float else np.int64)
-
-    @hidden_weights.setter
-    def hidden_weights(self, value) -> None:
-        if self.hidden is None:
-            raise ValueError("hidden_weights needs a hidden layer (hidden=1..32)")
-        array = np.asarray(value)
-        layer = self.hidden
-        if array.shape != (layer.cells, layer.inputs):
-            raise ValueError(f"hidden_weights must have shape {(layer.cells, layer.inputs)}")
-        convert = float if self.is_float else (lambda v: cell(int(v)))
-        layer.w = [[convert(v) for v in row] for row in array]
-
-    @property
-    def x(self) -> np.ndarray:
-        return np.array(self.network.x, dtype=np.int64)
-
-    @property
-    def s(self) -> np.ndarray:
-        return np.array(self.network.s, dtype=np.int64)
-
-    @property
-    def y(self) -> np.ndarray:
-        return np.array(self.network.y, dtype=np.int64)
-
-    payoff = property(lambda self: self.p, lambda self, v: setattr(self, "p", v))
-    old_payoff = property(lambda self: self.pold, lambda self, v: setattr(self, "pold", v))
-    reinforcement = property(lambda self: self.r, lambda self, v: setattr(self, "r", v))
-
-    # -- save and restore (asn.core.state checks the fields and does the file) --
+    # -- save and restore (asn.core.persistence) ----------------------------
     def to_dict(self) -> dict:
-        """Every variable of the machine, as plain JSON values.
-
-        On a driver's plant: the network, the variables and RND, and the
-        position (one SENSE), goal and STEPSIZE the plant reports.
-        """
-        net, e = self.network, self.exps
-        variables = {name: getattr(self, name) for name in VARIABLES}
-        general = self.config != Config()  # a 1982 file stays as it was
-        return machine_to_dict(
-            rnd=self.rnd,
-            variables=variables,
-            exponents=vars(e).copy(),
-            position=list(self.position),
-            goal=list(self.goal),
-            stepsize=self.stepsize,
-            w=[list(row) for row in net.w],
-            x=list(net.x),
-            s=list(net.s),
-            y=list(net.y),
-            yold=list(net.yold),
-            config=self.config.to_dict() if general else None,
-            velocity=list(self.velocity),
-            a=list(net.a),
-            learning=self.learning.to_dict() if self.learning is not None else None,
-            hidden=None if self.hidden is None else layers.layer_state(self.hidden),
-        )
+        """Every variable of the machine, as plain JSON values (see asn.core.persistence)."""
+        return persistence.to_dict(self)
 
     @classmethod
     def from_dict(
         cls, data: dict, *, out: TextIO | None = None, plant: Plant | None = None
     ) -> Machine:
-        """A machine from :meth:`to_dict`'s form; StateFileError if malformed.
-
-        The file's configuration (1982's when it names none) is the machine's.
-        Its plant is a new simulated arm, or `plant` (a driver's) placed at the
-        file's position by MOVE-TO, with the file's goal and STEPSIZE; a plant
-        that cannot take the file (other joints, another actuator, a position
-        that is not whole joint units) is a StateFileError before it is moved.
-        """
-        fields = machine_from_dict(data, VARIABLES, Exponents().names())
-        try:
-            m = cls(fields["rnd"], out=out, plant=plant, **fields["config"].to_dict())
-        except ValueError as e:
-            raise StateFileError(f"the plant cannot take this machine: {e}") from None
-        if plant is not None:
-            _check_placeable(fields)
-        for name in VARIABLES:
-            setattr(m, name, fields[name])
-        for name, value in fields["exponents"].items():
-            setattr(m.exps, name, value)
-        m.plant.move_to(*fields["position"])
-        m.plant.set_goal(*fields["goal"])
-        m.last_position = tuple(fields["position"])
-        m.stepsize = fields["stepsize"]
-        m.velocity = tuple(fields["velocity"])
-        if isinstance(m.plant, CartesianManipulator):  # a new machine's own arm
-            m.plant.velocity = m.velocity
-        net = m.network
-        net.w = fields["w"]
-        net.x, net.s, net.y, net.yold, net.a = (fields[k] for k in ("x", "s", "y", "yold", "a"))
-        if m.learning is not None:
-            m.learning.load(fields["learning"])
-        if m.hidden is not None:
-            layers.set_layer_state(m.hidden, fields["hidden"])
-        return m
+        """A machine from :meth:`to_dict`'s form; StateFileError if malformed."""
+        return persistence.from_dict(cls, data, out=out, plant=plant)
 
     def reconfigured(self, **options) -> Machine:
-        """A new machine of this configuration with `options` changed.
-
-        The network is new and zero (ZERO-NET: its shape may differ, and
-        weights learned under other inputs or actions mean nothing there);
-        NSTEPS is 0 and the velocity at rest. Kept: RND, C, STD, STEPSIZE,
-        P, POLD, R, LONGV, DEBUG, the exponents, the output stream, and the
-        position and goal joint by joint (a new joint at 0; a driver's plant
-        is kept and must have the joints). ValueError, and nothing built,
-        for an impossible configuration.
-        """
-        config = self.config.replace(**options)
-        plant = self.driver
-        m = Machine(self.rnd, out=self.out, plant=plant, c=self.c, std=self.std, **config.to_dict())
-        for name in ("p", "pold", "r", "longv", "debug"):
-            setattr(m, name, getattr(self, name))
-        for name, value in vars(self.exps).items():
-            setattr(m.exps, name, value)
-        m.stepsize = self.stepsize
-        if plant is None:
-            m.plant.set_goal(*_resized(self.goal, config.joints))
-            m.plant.move_to(*_resized(self.last_position, config.joints))
-            m.last_position = m._placed(m._reading())
-        return m
+        """A new machine of this configuration with `options` changed (ZERO-NET)."""
+        return persistence.reconfigured(self, **options)
 
     def save(self, path) -> None:
-        """Write the whole machine to a JSON file, atomically.
-
-        A machine whose file RESTORE would refuse is a StateFileError, and
-        nothing is written.
-        """
-        write_state(path, self.to_dict(), VARIABLES, Exponents().names())
+        """Write the whole machine to a JSON file, atomically."""
+        persistence.save(self, path)
 
     @classmethod
     def restore(cls, path, *, out: TextIO | None = None, plant: Plant | None = None) -> Machine:
         """A machine read from a file written by :meth:`save` (on `plant`, if given)."""
-        return cls.from_dict(read_state(path), out=out, plant=plant)
-
-    @property
-    def driver(self) -> Plant | None:
-        """The driver's plant this machine runs on; None on the simulated arm."""
-        return None if isinstance(self.plant, CartesianManipulator) else self.plant
+        return persistence.restore(cls, path, out=out, plant=plant)
 
 
 _CELL_VARIABLES = frozenset(VARIABLES)
-_FLOAT_VARIABLES = frozenset(("p", "pold", "r"))
 
 
 def _arm(config: Config) -> CartesianManipulator:
     """The simulated arm of a configuration (float64 in the float variant)."""
-    arm = FloatArm if config.arithmetic == "float" else CartesianManipulator
-    return arm(config=config)
+    return arithmetic.for_config(config).arm(config=config)
 
 
 def _sensed_joints(plant: Plant) -> int:
@@ -798,31 +651,6 @@ def _check_plant(plant: Plant, config: Config) -> None:
         raise ValueError("obstacle needs the simulated arm: a driver's plant has its own walls")
 
 
-def _check_placeable(fields: dict) -> None:
-    """A driver's plant is placed by MOVE-TO: whole joint units, and at rest."""
-    if any(float(v) != int(v) for v in fields["position"]):
-        raise StateFileError("a driver's plant takes whole joint positions, not a float arm's")
-    if any(fields["velocity"]):
-        raise StateFileError("the machine was saved moving, and MOVE-TO leaves a plant at rest")
-
-
-def _resized(joints: Sequence, count: int) -> tuple[int, ...]:
-    """The first `count` joints (as cells), new ones at 0."""
-    cells = [cell(round(v)) for v in joints[:count]]
-    return tuple(cells + [0] * (count - len(cells)))
-
-
 def _rest(config: Config) -> tuple:
     """A velocity of zero per joint (0.0 in the float variant)."""
-    zero = 0.0 if config.arithmetic == "float" else 0
-    return (zero,) * config.joints
-
-
-def _units(values: Sequence[float]) -> list[int]:
-    """Floats as cells of payoff units (PEXP 0), rounded."""
-    return [cell(round(v)) for v in values]
-
-
-def _hundredths(values: Sequence[float]) -> list[int]:
-    """Floats as the cells SHOW-NET prints, rounded to hundredths."""
-    return [cell(round(v * 100)) for v in values]
+    return (arithmetic.for_config(config).zero,) * config.joints

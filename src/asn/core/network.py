@@ -8,7 +8,7 @@ an input vector X and a reinforcement R, and produces an action vector Y.
 All values are fixed-point cells in hundredths unless the exponents are
 changed: weights[j][i] = w_ji, the weight from input i to cell j.
 
->>> from asn.core.fixedpoint import Random
+>>> from asn.cells import Random
 >>> net = Network()
 >>> net.x[:] = [12, 38, 12, 38, 12, 38]
 >>> net.calc_act(Random(45974), std=200)
@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields
 
-from asn.core.fixedpoint import Random, add, cell, star_e_by, ten_pow
+from asn.cells import Random, add, cell, star_e_by, ten_pow
 
 NUM_CELLS = 3
 NUM_INPUTS = 6

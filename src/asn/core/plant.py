@@ -33,10 +33,10 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from asn.cells import add, cell, star_slash, sub
 from asn.core.actuators import act as actuate
 from asn.core.actuators import act_float, block
 from asn.core.config import Config
-from asn.core.fixedpoint import add, cell, star_slash, sub
 
 Joints = tuple[int, ...]
 """One cell per joint (three for the 1982 arm)."""
@@ -108,6 +108,7 @@ class CartesianManipulator:
     """
 
     JOINTS = 3
+    _arrival: tuple | None = None  # where :meth:`arrive` says the running ACT ends
 
     def __init__(
         self,
@@ -146,12 +147,29 @@ class CartesianManipulator:
     def sense(self) -> Joints:
         return self.position
 
+    def arrive(self, moves: Sequence, position: Sequence, velocity: Sequence) -> None:
+        """ACT when the machine has worked out where these moves take the arm.
+
+        The arm takes `position` and `velocity` (ACT's arithmetic, block 313,
+        computed once by :class:`asn.core.machine.Machine`) instead of
+        computing them again; it goes through :meth:`act`, so that a
+        subclass's ACT (one that fails, say) still runs.
+        """
+        self._arrival = (tuple(position), tuple(velocity))
+        try:
+            self.act(moves)
+        finally:
+            self._arrival = None
+
     def act(self, moves: Sequence[int]) -> None:
         """ACT: `I @POS move STEPSIZE @ * + I !POS` for each joint (increment).
 
         The other actuators: :func:`asn.core.actuators.act` with these moves.
         """
         moves = self._values(moves, "moves", wrap=False)
+        if self._arrival is not None:
+            self.position, self.velocity = self._arrival
+            return
         moved = actuate(
             self.config, self.position, self.velocity, moves, moves, self.stepsize, yexp=0
         )
@@ -193,6 +211,9 @@ class FloatArm(CartesianManipulator):
         moves = tuple(float(m) for m in moves)
         if len(moves) != self.joints:
             raise ValueError(f"moves: expected {self.joints} joint values, got {len(moves)}")
+        if self._arrival is not None:
+            self.position, self.velocity = self._arrival
+            return
         position, velocity = act_float(
             self.config, list(self.position), list(self.velocity), moves, moves, self.stepsize
         )

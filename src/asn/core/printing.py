@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
-from asn.core.fixedpoint import cell, do_count
+from asn.cells import cell, do_count
 
 COLUMNS = 7  # block 310's COLUMNS: the SHOW-NET field width
 MAX_NUMBER_CHARS = 64

@@ -46,7 +46,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from asn.core.fixedpoint import ucell
+from asn.cells import ucell
 from asn.files import atomic_write_bytes
 from asn.forth.memory import BUFFERS, LAYOUT, Memory
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import bisect
 from collections.abc import Callable
 
-from asn.core.fixedpoint import cell, ucell
+from asn.cells import cell, ucell
 from asn.forth import memory as mem
 
 BOUND = 0x1000  # cells the vocabulary binds to values living elsewhere

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from asn.core.fixedpoint import cell
+from asn.cells import cell
 from asn.forth.dictionary import Definition, Immediate, Run, Word, compiles, definition
 from asn.forth.errors import NotInLoop, ReturnStackFull, StructureError
 from asn.forth.limits import RETURN_DEPTH

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from asn.core.fixedpoint import ucell
+from asn.cells import ucell
 from asn.forth.control_words import LIT
 from asn.forth.dictionary import (
     Definition,

@@ -44,7 +44,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Protocol
 
-from asn.core.fixedpoint import cell, ucell
+from asn.cells import cell, ucell
 from asn.forth import memory as mem
 from asn.forth import source
 from asn.forth.blocks import BlockBuffers, BlockError, BlocksFile, shipped_path

@@ -35,7 +35,7 @@ Choices where FORTH-79 is silent:
 
 from __future__ import annotations
 
-from asn.core.fixedpoint import cell, ucell
+from asn.cells import cell, ucell
 
 SIZE = 1 << 16
 LAST = SIZE - 1
@@ -285,7 +285,7 @@ class Memory:
         addr2 is the first character that is not a digit in base; the double
         wraps at 32 bits.
         """
-        _check_base(base)
+        check_base(base)
         d, at = double(lo, hi), address(a) + 1
         while at <= LAST and (digit := _digit(self.bytes[at], base)) is not None:
             d = d * base + digit
@@ -310,7 +310,7 @@ class Memory:
 
     def digit(self, lo: int, hi: int, base: int) -> tuple[int, int]:
         """# ( ud1 -- ud2 ) hold the next digit of the unsigned double; ud2 = ud1 / BASE."""
-        _check_base(base)
+        check_base(base)
         if self.hld is None:
             raise PictureError("# OUTSIDE <# #>")
         ud = double(lo, hi) & 0xFFFFFFFF
@@ -337,7 +337,8 @@ class Memory:
         return at, self.pad() - at
 
 
-def _check_base(base: int) -> None:
+def check_base(base: int) -> None:
+    """A BASE digits can be shown in (2..36), else PictureError naming it."""
     if not 2 <= base <= len(DIGITS):
         raise PictureError(f"BASE {base} OUTSIDE 2..{len(DIGITS)}")
 

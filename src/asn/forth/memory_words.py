@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from asn.core.fixedpoint import add
+from asn.cells import add
 from asn.forth import memory as mem
 from asn.forth.dictionary import Primitive
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from asn.core.fixedpoint import cell
+from asn.cells import cell
 from asn.forth import memory as mem
 
 _NUMBER = re.compile(r"-?[0-9]+\Z")

@@ -4,7 +4,7 @@ Ports no block; implements FORTH-79's `+ - * / MOD /MOD */ */MOD MIN MAX
 AND OR XOR = < > U< NEGATE ABS 1+ 1- 2+ 2- 2* 2/ 0= 0< 0>`, DUP SWAP OVER
 ROT DROP DEPTH PICK ROLL and the return stack's `>R R> R@`. A true flag is
 1 (FORTH-79); `/` and MOD round toward zero, as `*/` does
-(:func:`asn.core.fixedpoint.star_slash`, the listing's one `*/`).
+(:func:`asn.cells.scalar.star_slash`, the listing's one `*/`).
 
 >>> import io
 >>> from asn.forth.interpreter import Forth
@@ -19,7 +19,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from asn.core.fixedpoint import add, cell, mul, star_slash, star_slash_mod, sub, ucell
+from asn.cells import add, cell, mul, star_slash, star_slash_mod, sub, ucell
 from asn.forth.dictionary import Primitive, Run
 from asn.forth.errors import ReturnStackError, ReturnStackFull, StackUnderflow
 from asn.forth.limits import RETURN_DEPTH

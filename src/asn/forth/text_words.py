@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from asn.core.fixedpoint import cell, ucell
+from asn.cells import cell, ucell
 from asn.forth import memory as mem
 from asn.forth.control_words import TEXT
 from asn.forth.dictionary import Immediate, Primitive
@@ -84,7 +84,7 @@ def _number_text(f: Forth, n: int) -> str:
     if f.base == 10:
         return str(n)
     digits, u = "", abs(n)
-    mem._check_base(f.base)
+    mem.check_base(f.base)
     while True:
         digits = mem.DIGITS[u % f.base] + digits
         u //= f.base

@@ -146,7 +146,7 @@ static int64_t pole_run(int learner, const double *k, const double *draws, int64
 
 static int16_t wrap(int64_t n) { return (int16_t)(uint16_t)(n & 0xFFFF); }
 
-/* `*E` with d = er - (ea + eb) given as its case and power (asn.core.fixedpoint.scaling) */
+/* `*E` with d = er - (ea + eb) given as its case and power (asn.cells.scalar.scaling) */
 static int16_t star_e(int64_t a, int64_t b, int kind, int64_t power)
 {
     if (kind > 0) return wrap((a * b) / power);  /* C's division truncates toward zero */

@@ -5,7 +5,7 @@ Ports no FORTH block of its own: it is :mod:`asn.pole.ase`'s ASE and
 the 1982 listing writes its network (blocks 300, 302, 305 and 306): every
 quantity a signed 16-bit cell carrying a decimal exponent, as block 300's
 WEXP, XEXP, SEXP; every product by `*E` (block 302,
-:func:`asn.core.fixedpoint.star_e`: a 32-bit product, scaled by `*/` toward
+:func:`asn.cells.scalar.star_e`: a 32-bit product, scaled by `*/` toward
 zero); every sum wrapped as FORTH's `+`; the noise the listing's GAUSS
 (block 303) from its own 16-bit RND.
 
@@ -53,7 +53,7 @@ listing's would.
 (plain ints); :class:`FixedASEBatch` and :class:`FixedCriticBatch` are N
 of them on one-hot inputs given as box numbers (int16 arrays), equal lane
 by lane. :func:`gauss_block` draws GAUSS values a block at a time from a
-:class:`asn.core.fixedpoint.Random`, as ``Random.gauss(STD)`` would one by one.
+:class:`asn.cells.scalar.Random`, as ``Random.gauss(STD)`` would one by one.
 """
 
 from __future__ import annotations
@@ -63,8 +63,8 @@ from functools import cache
 
 import numpy as np
 
-from asn.batch import arrays
-from asn.core.fixedpoint import Random, add, star_e, sub
+from asn.cells import Random, add, arrays, star_e, sub
+from asn.cells.tables import cell_gauss_table
 
 WEXP, EEXP, VEXP, XBEXP, REXP, XEXP, GEXP = -1, -3, -4, -3, -4, -2, -4
 KEXP = -2  # DELTA, BETA, GAMMA, LAM
@@ -89,7 +89,7 @@ __all__ = [
 
 @cache
 def _gauss_list() -> list[int]:
-    return arrays.cell_gauss_table(STD).tolist()
+    return cell_gauss_table(STD).tolist()
 
 
 def gauss_block(rng: Random, count: int) -> np.ndarray:

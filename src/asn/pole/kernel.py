@@ -17,7 +17,7 @@ a subnormal operation costs a hundred times a normal one.  Only the boxes
 visited since the last failure are summed over (every other box's trace is
 zero).  ``run_fixed`` is the same loop for the fixed-point ASE and ACE of
 :mod:`asn.pole.fixed`: int16 cells, `*E` as
-:func:`asn.core.fixedpoint.star_e` (C's integer division truncates toward
+:func:`asn.cells.scalar.star_e` (C's integer division truncates toward
 zero, as `*/` does), sums wrapped, GAUSS's cells drawn in Python; its
 constants and `*E` cases come from
 :func:`asn.experiments.pole.fixed_constants`.  Nothing here is needed for

@@ -2,7 +2,7 @@
 
 import pytest
 
-from asn.core.fixedpoint import (
+from asn.cells import (
     Random,
     add,
     cell,
@@ -247,7 +247,7 @@ def test_random_starts_at_appendix_a_state():
 )
 def test_star_e_sums_its_exponents_as_cells(ea, eb, er, result):
     """`3 7 -32768 -32768 0 *E .` prints 21 in the listing: the exponent sum wraps."""
-    from asn.batch import arrays
+    from asn.cells import arrays
 
     assert star_e(3, 7, ea, eb, er) == result
     assert arrays.star_e([3], [7], ea, eb, er).tolist() == [result]
