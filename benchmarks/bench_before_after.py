@@ -15,7 +15,11 @@ shares the other's tables or imports:
 - census: ``asn.census.census(range(N), workers=1)``, Appendix A's whole
   2,500-step session with its recordings, on one process;
 - general steps: the same as 1982 steps with ``goal_inputs=True`` (the
-  general fixed lane).
+  general fixed lane);
+- scalar steps: one :class:`asn.Machine`, `--steps` times 50 steps of the
+  fused 1982 step (:mod:`asn.core.fastpath`);
+- scalar general: one Machine with the velocity actuator, `--steps` times 5
+  steps word by word (the general path).
 
 The rounds alternate before and after, path by path, so that a change in
 the machine's load falls on both sides alike; each side's figure is its
@@ -52,6 +56,18 @@ PATHS = {
         "b = Batch(np.arange({n}), (10, 10, 10), goal_inputs=True); b.steps(1)\n"
         "t = time.process_time(); b.steps({steps}); t = time.process_time() - t\n"
         "print({n} * {steps} / t)"
+    ),
+    "scalar steps": (
+        "from asn import Machine\n"
+        "m = Machine(); m.move_to(10, 10, 10); m.init(); m.steps(10)\n"
+        "t = time.process_time(); m.steps({steps} * 50); t = time.process_time() - t\n"
+        "print({steps} * 50 / t)"
+    ),
+    "scalar general": (
+        "from asn import Machine\n"
+        "m = Machine(actuator='velocity'); m.move_to(10, 10, 10); m.init(); m.steps(10)\n"
+        "t = time.process_time(); m.steps({steps} * 5); t = time.process_time() - t\n"
+        "print({steps} * 5 / t)"
     ),
 }
 

@@ -78,7 +78,7 @@ configs = [
     {}, {"arithmetic": "float"}, {"actuator": "velocity", "encoder": "boxes"},
     {"actuator": "variable", "arithmetic": "float", "critic": True},
     {"hidden": 3, "trace": 50}, {"joints": 2, "obstacle": ((-5, 5), (-5, 5))},
-    {"evaluation": "every_k", "goal_inputs": True, "encoder": "tiles"},
+    {"evaluation": "every", "goal_inputs": True, "encoder": "tiles"},
 ]
 for rnd, options in enumerate(configs):
     m = Machine(rnd * 4099 + 7, **options)

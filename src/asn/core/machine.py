@@ -26,11 +26,17 @@ and the arithmetic, and the learning: ``evaluation``, ``trace`` and
 ``critic`` (:mod:`asn.core.evaluation`: REINF, UPDATE-WS and the step's TRACES
 go through its :class:`~asn.core.evaluation.Learning`). The network has ``config.cells`` cells and
 ``config.inputs`` inputs; SENSE encodes the reading, the goal and (with the
-velocity actuators) the velocity ACT left; ACT sends the plant u = y/1.00
-per joint, or with "variable" the activations S + GAUSS, and keeps the
-position and velocity its own arithmetic gives. With ``arithmetic="float"``
+velocity actuators) the velocity ACT left; ACT works out the position and
+velocity its own arithmetic gives from the moves u = y/1.00 per joint (or
+with "variable" the activations S + GAUSS), once, and moves the simulated
+arm there, or sends a driver's plant the moves. With ``arithmetic="float"``
 the network is a :class:`~asn.core.network.FloatNetwork`, the arm a
-:class:`~asn.core.plant.FloatArm`, and P, POLD and R are floats.
+:class:`~asn.core.plant.FloatArm`, and P, POLD and R are floats: the
+machine picks its arithmetic once (:mod:`asn.core.arithmetic`) and asks it.
+
+This module holds the step and the words; the Python API's views are
+:mod:`asn.core.views` (a base class of :class:`Machine`), SAVE, RESTORE and
+reconfiguring :mod:`asn.core.persistence`.
 
 >>> m = Machine(joints=2, encoder="boxes", actuator="velocity")
 >>> m.network.cells, m.network.inputs, m.config.is_1982
