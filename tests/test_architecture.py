@@ -158,6 +158,7 @@ def test_no_cell_rule_is_written_outside_the_cells_floor():
         ("star_slash", ["asn.cells.arrays", "asn.cells.scalar"]),  # one scalar, one array
         ("star_e", ["asn.cells.arrays", "asn.cells.scalar"]),
         ("star_slash_mod", ["asn.cells.scalar"]),
+        ("star_slash_signed", ["asn.cells.scalar"]),
         ("cell", ["asn.cells.scalar"]),
         ("clamp", ["asn.cells.arrays", "asn.cells.scalar"]),
         ("dist_table", ["asn.cells.tables"]),

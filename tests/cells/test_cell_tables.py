@@ -2,7 +2,7 @@
 
 import pytest
 
-from asn.cells import Random, cell, star_slash, star_slash_each, star_slash_sum
+from asn.cells import Random, cell, star_slash, star_slash_signed, star_slash_sum
 from asn.cells.tables import (
     cell_gauss_table,
     dist_table,
@@ -64,7 +64,8 @@ def test_star_slash_sum_is_the_wrapped_sum_of_star_slash(a, b, d):
 
 
 @pytest.mark.parametrize("a, b, d", ROWS)
-def test_star_slash_each_wraps_to_star_slash(a, b, d):
-    for c in b:
-        got = star_slash_each(a, c, d)
-        assert [cell(v) for v in got] == [star_slash(x, c, d) for x in a]
+def test_star_slash_signed_is_star_slash_of_the_wrapped_products(a, b, d):
+    for r in (*b, 32767, -32768, 328, -328):
+        up, down = star_slash_signed(a, r, 7, d)
+        assert [cell(v) for v in up] == [star_slash(cell(x * r), 7, d) for x in a]
+        assert [cell(v) for v in down] == [star_slash(cell(-x * r), 7, d) for x in a]

@@ -13,6 +13,7 @@ import random
 import pytest
 
 from asn import CartesianManipulator, Machine
+from asn.cells import star_slash_signed
 from asn.core import fastpath
 
 CELL = (-32768, 32767)
@@ -226,7 +227,7 @@ def test_update_ws_deltas_equal_the_network_word(x, r, c):
         net.x, net.y = list(x), list(y)
         expected = [row[:] for row in net.w]
         net.update_ws(r, c)
-        up, down = fastpath._deltas(tuple(x), r, c)
+        up, down = star_slash_signed(tuple(x), r, c, 10000)
         got = [
             fastpath._add(row, up if yj > 0 else down) if yj else row
             for row, yj in zip(expected, y)

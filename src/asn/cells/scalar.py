@@ -6,7 +6,7 @@ system underneath them: every cell is a signed 16-bit integer, `+ - *` wrap
 modulo 2**16, and `*/` and `*/MOD` form a 32-bit product and divide it
 rounding toward zero (PDP-11 DIV). :func:`star_slash` and
 :func:`star_slash_mod` are the project's one integer `*/` (the interpreter's
-words use them too, and :func:`star_slash_sum` and :func:`star_slash_each`
+words use them too, and :func:`star_slash_sum` and :func:`star_slash_signed`
 are its loops over a row, for the fused step); :func:`clamp` its one CLAMP.
 
 Cells are plain Python ints, wrapped by :func:`cell` at every store. The
@@ -37,7 +37,7 @@ __all__ = [
     "star_slash",
     "star_slash_mod",
     "star_slash_sum",
-    "star_slash_each",
+    "star_slash_signed",
     "clamp",
     "ten_pow",
     "star_e",
@@ -125,22 +125,28 @@ def star_slash_sum(a: Sequence[int], b: Sequence[int], d: int) -> int:
     for ai, bi in zip(a, b, strict=False):
         t = ai * bi
         total += t // d if t >= 0 else -(-t // d)
-    return ((total + _HALF) & (_MOD - 1)) - _HALF
+    return ((total + 0x8000) & 0xFFFF) - 0x8000
 
 
-def star_slash_each(a: Sequence[int], b: int, d: int) -> list[int]:
-    """`a_i b d */` for each a_i, for a positive d, each quotient not yet wrapped.
+def star_slash_signed(x: Sequence[int], r: int, c: int, d: int) -> tuple[list[int], list[int]]:
+    """`x_i r * c d */` and `x_i NEGATE r * c d */` for each x_i, for a positive d.
 
-    The caller wraps when it stores (UPDATE-WS adds each to a weight).
+    The products `x_i r *` wrap to cells; the quotients are not yet wrapped
+    (the caller wraps when it stores). The negated product is the negation
+    of the first, except where that is -32768, its own negative. UPDATE-WS
+    with Y = +-1.00 (block 306) in one pass.
 
-    >>> star_slash_each([-7, 7, 30000], 1, 2), star_slash_each([30000], 30000, 10000)
-    ([-3, 3, 15000], [90000])
+    >>> star_slash_signed([3, -5, 2], 100, 7, 10), star_slash_signed([-1], 32768, 1, 1)
+    (([210, -350, 140], [-210, 350, -140]), ([-32768], [-32768]))
     """
-    out = []
-    for ai in a:
-        t = ai * b
-        out.append(t // d if t >= 0 else -(-t // d))
-    return out
+    up, down = [], []
+    for xi in x:
+        u = ((xi * r + 0x8000) & 0xFFFF) - 0x8000
+        t = u * c
+        q = t // d if t >= 0 else -(-t // d)
+        up.append(q)
+        down.append(q if u == -0x8000 else -q)
+    return up, down
 
 
 def star_slash_mod(a: int, b: int, c: int) -> tuple[int, int]:

@@ -28,7 +28,7 @@ from collections.abc import Callable
 from functools import lru_cache
 from typing import NamedTuple
 
-from asn.cells.scalar import star_slash_each, star_slash_sum
+from asn.cells.scalar import star_slash_signed, star_slash_sum
 from asn.cells.tables import dist_table, gauss_by_state, ramp_tables
 from asn.core import printing
 from asn.core.network import Exponents
@@ -150,7 +150,7 @@ def run(
         p = ((ex * ex + ey * ey + ez * ez + 0x8000) & _MASK) - 0x8000
         r = ((pold - p + 0x8000) & _MASK) - 0x8000  # REINF
         if r and c and (m0 or m1 or m2):  # UPDATE-WS
-            up, down = _deltas(x, r, c)
+            up, down = star_slash_signed(x, r, c, 10000)  # each input's change, y = +-1.00
             if m0:
                 w0 = _add(w0, up if m0 > 0 else down)
             if m1:
@@ -181,18 +181,6 @@ def _sign(total: int) -> int:
     """The move, +1, 0 or -1, from the wrapped S + GAUSS (Y is 100 times it)."""
     total = ((total + 0x8000) & _MASK) - 0x8000
     return 1 if total > 0 else -1 if total < 0 else 0
-
-
-def _deltas(x: tuple, r: int, c: int) -> tuple[list[int], list[int]]:
-    """Each input's weight change for y = +1.00 and for y = -1.00.
-
-    `X Y *E` is +-x; `R *E` wraps x*R; `C *E` is `10000 */`. For y = -1.00
-    the product wraps from -x*R, which is the negation except at -32768.
-    """
-    a = [((xi * r + 0x8000) & _MASK) - 0x8000 for xi in x]
-    up = star_slash_each(a, c, 10000)
-    down = [d if ai == -0x8000 else -d for ai, d in zip(a, up, strict=False)]
-    return up, down
 
 
 def _add(w: list[int], deltas: list[int]) -> list[int]:

@@ -501,7 +501,7 @@ class Machine(MachineViews):
         self._take_fast_state(final)
 
     def _fast_state(self) -> fastpath.State:
-        net, plant = self.network, self._arm
+        net, plant = self.network, self._simulated_arm
         return fastpath.State(
             c=self.c,
             std=self.std,
@@ -525,10 +525,10 @@ class Machine(MachineViews):
         self.random.state = state.rnd
         self.p, self.pold, self.r, self.nsteps = state.p, state.pold, state.r, state.nsteps
         net.w, net.x, net.s, net.y = state.w, state.x, state.s, state.y
-        self._arm.position = self.last_position = state.position
+        self._simulated_arm.position = self.last_position = state.position
 
     @property
-    def _arm(self) -> CartesianManipulator:
+    def _simulated_arm(self) -> CartesianManipulator:
         """The simulated arm the fused step runs on (:func:`asn.core.fastpath.applies`)."""
         assert isinstance(self.plant, CartesianManipulator)
         return self.plant
