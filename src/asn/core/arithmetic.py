@@ -8,7 +8,7 @@ SHOW-NET, SHOW-STATE and the payoff critic's row print values (blocks
 310-311). A :class:`~asn.core.machine.Machine` picks one at construction
 (:func:`for_config`) and asks it, never testing the arithmetic again.
 
->>> for_config(Config()).reinf(3, 32767), for_config(Config(arithmetic="float")).reinf(3, 32767)
+>>> for_config(Config()).reinf(3, 32767), for_config(Config(arithmetic="float")).reinf(3.0, 32767.0)
 (-32764, -32764.0)
 """
 
