@@ -54,6 +54,7 @@ ROWS = [
     ([32767, -32768, -1, 1], [100, 100, 100, -100], 100),
     ([-32768, -32768], [-32768, 32767], 7),
     ([123, -456, 789], [-100, 100, 3], 10000),
+    ([-1, 1, -3, 0], [1, -1, 1, -9], 2),  # products of -1: toward zero is 0, not -1
 ]
 
 
@@ -65,7 +66,8 @@ def test_star_slash_sum_is_the_wrapped_sum_of_star_slash(a, b, d):
 
 @pytest.mark.parametrize("a, b, d", ROWS)
 def test_star_slash_signed_is_star_slash_of_the_wrapped_products(a, b, d):
-    for r in (*b, 32767, -32768, 328, -328):
-        up, down = star_slash_signed(a, r, 7, d)
-        assert [cell(v) for v in up] == [star_slash(cell(x * r), 7, d) for x in a]
-        assert [cell(v) for v in down] == [star_slash(cell(-x * r), 7, d) for x in a]
+    for r in (*b, 32767, -32768, 328, -328, 1, -1):
+        for c in (7, 1, -1):
+            up, down = star_slash_signed(a, r, c, d)
+            assert [cell(v) for v in up] == [star_slash(cell(x * r), c, d) for x in a]
+            assert [cell(v) for v in down] == [star_slash(cell(-x * r), c, d) for x in a]
