@@ -115,6 +115,7 @@ def run(
     gauss = _gauss(start.std)
     xneg, xpos = _ramps()
     c, stepsize = start.c, start.stepsize
+    net, signed, sign, add = star_slash_sum, star_slash_signed, _sign, _add  # local names: faster
     gx, gy, gz = start.goal
     px, py, pz = start.position
     rnd, p, pold, r, nsteps = start.rnd, start.p, start.pold, start.r, start.nsteps
@@ -129,9 +130,9 @@ def run(
         ux, uy, uz = px & _MASK, py & _MASK, pz & _MASK  # SENSE
         x = (xneg[ux], xpos[ux], xneg[uy], xpos[uy], xneg[uz], xpos[uz])
         s = (  # CALC-ACT: S_j is the wrapped sum of `W X 100 */`
-            star_slash_sum(w0, x, 100),
-            star_slash_sum(w1, x, 100),
-            star_slash_sum(w2, x, 100),
+            net(w0, x, 100),
+            net(w1, x, 100),
+            net(w2, x, 100),
         )
         noise0 = gauss[rnd]
         rnd = dist_after[rnd]
@@ -139,9 +140,9 @@ def run(
         rnd = dist_after[rnd]
         noise2 = gauss[rnd]
         rnd = dist_after[rnd]
-        m0 = _sign(s[0] + noise0)
-        m1 = _sign(s[1] + noise1)
-        m2 = _sign(s[2] + noise2)
+        m0 = sign(s[0] + noise0)
+        m1 = sign(s[1] + noise1)
+        m2 = sign(s[2] + noise2)
         y = (m0 * 100, m1 * 100, m2 * 100)
         px = ((px + m0 * stepsize + 0x8000) & _MASK) - 0x8000  # ACT
         py = ((py + m1 * stepsize + 0x8000) & _MASK) - 0x8000
@@ -150,13 +151,13 @@ def run(
         p = ((ex * ex + ey * ey + ez * ez + 0x8000) & _MASK) - 0x8000
         r = ((pold - p + 0x8000) & _MASK) - 0x8000  # REINF
         if r and c and (m0 or m1 or m2):  # UPDATE-WS
-            up, down = star_slash_signed(x, r, c, 10000)  # each input's change, y = +-1.00
+            up, down = signed(x, r, c, 10000)  # each input's change, y = +-1.00
             if m0:
-                w0 = _add(w0, up if m0 > 0 else down)
+                w0 = add(w0, up if m0 > 0 else down)
             if m1:
-                w1 = _add(w1, up if m1 > 0 else down)
+                w1 = add(w1, up if m1 > 0 else down)
             if m2:
-                w2 = _add(w2, up if m2 > 0 else down)
+                w2 = add(w2, up if m2 > 0 else down)
         if write is not None:  # SHOW-STATE
             write(printing.step_line(nsteps, (px, py, pz)))
         pold = p  # TRACES
