@@ -1,10 +1,17 @@
-"""The build's one compiled part: the pole experiment's kernel, asn.pole._kernel.
+"""The build's compiled parts: the pole experiment's kernel, asn.pole._kernel,
+and the 1982 program's step, asn.cells._step1982.
 
-Everything else is in pyproject.toml.  The extension is optional: where no C
-compiler is there, the build goes on without it and the pole experiment runs
-its numpy lanes (asn.pole.kernel.load() is then None).  Floating-point
-contraction stays off, so the C rounds as numpy does and the trial lengths
-are equal (tests hold them so).
+Everything else is in pyproject.toml.  Both extensions are optional: where no
+C compiler is there, the build goes on without them and the numpy lanes run
+(asn.pole.kernel.load() and asn.cells.compiled.load() are then None).
+
+The pole kernel: floating-point contraction stays off, so the C rounds as
+numpy does and the trial lengths are equal (tests hold them so).
+
+The step: integer cells only, built -O3 so that its loop over the machines
+vectorises; never for the build machine's CPU (no -march=native).  The
+source holds the loop for several instruction sets (baseline, AVX2,
+AVX-512) and picks at run time the widest the CPU has (asn.cells.compiled).
 """
 
 import sys
@@ -13,9 +20,11 @@ from setuptools import Extension, setup
 
 if sys.platform == "win32":
     FLAGS = ["/O2", "/fp:precise"]
+    STEP_FLAGS = ["/O2"]
     LIBRARIES = []
 else:
     FLAGS = ["-O2", "-ffp-contract=off"]
+    STEP_FLAGS = ["-O3", "-ffp-contract=off"]
     LIBRARIES = ["m"]
 
 setup(
@@ -26,6 +35,12 @@ setup(
             extra_compile_args=FLAGS,
             libraries=LIBRARIES,
             optional=True,
-        )
+        ),
+        Extension(
+            "asn.cells._step1982",
+            sources=["src/asn/cells/_step1982.c"],
+            extra_compile_args=STEP_FLAGS,
+            optional=True,
+        ),
     ]
 )

@@ -10,11 +10,20 @@ or the general lanes (:mod:`~asn.batch.general`,
 :mod:`~asn.batch.evaluation`). Tests hold every lane equal to Machine,
 machine by machine.
 
+The 1982 lane runs compiled (:mod:`asn.cells.compiled`) where the package
+was built with a C compiler; :func:`step_engine` says what steps it:
+``"c/avx512"``, ``"c/avx2"``, ``"c/baseline"`` or ``"numpy"`` (the
+environment's ``ASN_ENGINE=numpy`` forces numpy, ``ASN_ISA=baseline`` the
+plainest instruction set).
+
 >>> from asn.batch import Batch
 >>> Batch([45974]).rnd.tolist(), Batch([1], joints=2).engine.__name__
 ([45974], 'FixedLane')
+>>> step_engine() in ("numpy", "c/baseline", "c/avx2", "c/avx512")
+True
 """
 
 from asn.batch.general import Batch, engine
+from asn.cells.compiled import engine as step_engine
 
-__all__ = ["Batch", "engine"]
+__all__ = ["Batch", "engine", "step_engine"]

@@ -18,7 +18,13 @@ position, weights, X, S, Y, RND, P, POLD and R, all 16-bit cells.
 >>> b.engine.__name__, b.position.tolist(), b.payoff.tolist(), b.reinforcement.tolist()
 ('Lane1982', [[8, 14, 6], [10, 6, 12]], [296, 280], [-21, 59])
 
-How the arithmetic is kept exact (the scalar code is the definition):
+Where the package was built with a C compiler, :meth:`Lane1982.run`
+hands the chunk to the compiled step (:mod:`asn.cells.compiled`: the same
+words fused into one C loop, k steps a call, held equal to these words by
+tests); ``ASN_ENGINE=numpy`` keeps it here, and :func:`asn.batch.step_engine`
+says which runs. The numpy words below are the reference.
+
+How the numpy words keep the arithmetic exact (the scalar code is the definition):
 
 - Cells are int16 arrays, whose ``+ - *`` wrap modulo 2**16 as FORTH's do.
 - ``*/`` is :func:`asn.batch.arrays.star_slash` (a product in int32 or
@@ -44,9 +50,12 @@ set is about 430 bytes a machine: 4,096 machines (1.8 MB) fit a 2 MB L2,
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from asn.batch import arrays
+from asn.cells import compiled
 from asn.core.network import NUM_CELLS, NUM_INPUTS
 
 __all__ = ["CHUNK", "Lane1982"]
@@ -62,28 +71,62 @@ class Lane1982(arrays.LaneArrays):
 
     ``Lane1982(batch, lo, hi)`` copies machines lo..hi of the batch in;
     :meth:`run` steps them, :meth:`store` copies them back. Its methods are
-    STEPS' loop body, each the array word of the same name.
+    STEPS' loop body, each the array word of the same name; their scratch
+    (the GAUSS tables, the float32 arrays) is made on first use, so a
+    compiled chunk never makes it.
     """
 
     def __init__(self, b, lo: int, hi: int):
-        self.k = k = hi - lo
+        self.k = hi - lo
         for name in _COPIED:
             setattr(self, name, getattr(b, "_" + name)[..., lo:hi].copy())
         self.config = b.config
         self.sgn = np.floor_divide(b._y[:, lo:hi], arrays.ON).astype(_I16)  # Y / 1.00
-        self.q = np.empty((NUM_CELLS, k), _I16)
-        self.e = np.empty((3, k), _I16)
-        self.vel = np.zeros((3, k), _I16)  # the 1982 arm is always at rest
-        self.wf = np.empty((NUM_CELLS, NUM_INPUTS, k), _F32)
-        self.terms = np.empty((NUM_CELLS, NUM_INPUTS, k), _I16)
-        self.xf = np.empty((NUM_INPUTS, k), _F32)
-        self.gaussian = arrays.Gauss(self.std)
-        self.ramps = arrays.Ramps(3, k)
-        self.update = arrays.UpdateWS(self.c, self.w.shape)
-        self.one_step = arrays.uniform(self.stepsize)
-        self.step = self.stepsize if self.one_step is None else self.one_step
-        self.goal_or_none = self.goal if self.goal.any() else None
-        self.cellnc_float = arrays.exactness()["cellnc"]
+        self.compiled = compiled.engine() != "numpy"
+        self.q = np.empty((NUM_CELLS, self.k), _I16)
+        self.vel = np.zeros((3, self.k), _I16)  # the 1982 arm is always at rest
+
+    # -- the numpy words' scratch, made on first use ---------------------------
+    @functools.cached_property
+    def e(self) -> np.ndarray:
+        return np.empty((3, self.k), _I16)
+
+    @functools.cached_property
+    def wf(self) -> np.ndarray:
+        return np.empty((NUM_CELLS, NUM_INPUTS, self.k), _F32)
+
+    @functools.cached_property
+    def terms(self) -> np.ndarray:
+        return np.empty((NUM_CELLS, NUM_INPUTS, self.k), _I16)
+
+    @functools.cached_property
+    def xf(self) -> np.ndarray:
+        return np.empty((NUM_INPUTS, self.k), _F32)
+
+    @functools.cached_property
+    def gaussian(self) -> arrays.Gauss:
+        return arrays.Gauss(self.std)
+
+    @functools.cached_property
+    def ramps(self) -> arrays.Ramps:
+        return arrays.Ramps(3, self.k)
+
+    @functools.cached_property
+    def update(self) -> arrays.UpdateWS:
+        return arrays.UpdateWS(self.c, self.w.shape)
+
+    @functools.cached_property
+    def step(self):
+        one_step = arrays.uniform(self.stepsize)
+        return self.stepsize if one_step is None else one_step
+
+    @functools.cached_property
+    def goal_or_none(self) -> np.ndarray | None:
+        return self.goal if self.goal.any() else None
+
+    @functools.cached_property
+    def cellnc_float(self) -> bool:
+        return arrays.exactness()["cellnc"]
 
     def store(self, b, lo: int, hi: int) -> None:
         for name in _STORED:
@@ -93,7 +136,15 @@ class Lane1982(arrays.LaneArrays):
     # -- STEPS' loop body (block 317) ----------------------------------------
     def run(self, n: int, every: int, out, lo: int, hi: int) -> None:
         """n passes of STEPS' body; NSTEPS+1 is counted by Batch.steps, and
-        SHOW-STATE has nothing to show."""
+        SHOW-STATE has nothing to show. Compiled where :mod:`asn.cells.compiled`
+        is built (and ``ASN_ENGINE`` is not ``numpy``), else :meth:`run_numpy`."""
+        if self.compiled:
+            compiled.step(self, n, every, out, lo)
+        else:
+            self.run_numpy(n, every, out, lo, hi)
+
+    def run_numpy(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """:meth:`run` in numpy, word by word: the reference the compiled step is held to."""
         for t in range(1, n + 1):
             self.sense()
             self.calc_act()
