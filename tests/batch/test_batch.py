@@ -1,5 +1,6 @@
 """The batch engine against the scalar machine, machine by machine, with ==."""
 
+import os
 import subprocess
 import sys
 
@@ -280,6 +281,7 @@ def test_float32_update_is_used_only_where_exact(c, exact):
 )
 def test_a_failed_exactness_check_falls_back_to_the_integer_path(monkeypatch, exact):
     """Force the float32 checks to fail: the integer `*/` gives the same machines."""
+    monkeypatch.setenv("ASN_ENGINE", "numpy")  # the checks are the numpy lane's
     cfg = configurations(seed=32, blocks=16)
     args = [cfg[k] for k in ("rnd", "start", "goal", "c", "std", "stepsize")]
     fast = Batch(*args, r=cfg["r"], chunk=BLOCK)
@@ -294,17 +296,23 @@ def test_a_failed_exactness_check_falls_back_to_the_integer_path(monkeypatch, ex
     assert batch_states(slow) == batch_states(fast)
 
 
-def test_the_exactness_check_runs_on_first_use():
-    """Importing the engine checks nothing; the first chunk loaded does, once."""
+@pytest.mark.parametrize("engine, checks", [("numpy", "1"), ("", None)])
+def test_the_exactness_check_runs_on_first_use(engine, checks):
+    """Importing the engine checks nothing; the numpy lane's first chunk does, once;
+    the compiled step (where built) never does."""
     script = (
         "import asn.batch as b; n = b.arrays.exactness.cache_info;"
         "before = n().misses; x = b.Batch([1, 2]); after = n().misses;"
-        "x.steps(3); print(before, after, n().misses)"
+        "x.steps(3); print(before, after, n().misses, b.step_engine())"
     )
+    env = dict(os.environ, ASN_ENGINE=engine)
     done = subprocess.run(
-        [sys.executable, "-c", script], capture_output=True, text=True, check=True
+        [sys.executable, "-c", script], capture_output=True, text=True, check=True, env=env
     )
-    assert done.stdout.split() == ["0", "0", "1"]
+    before, after, misses, ran = done.stdout.split()
+    if checks is None:
+        checks = "1" if ran == "numpy" else "0"
+    assert [before, after, misses] == ["0", "0", checks]
 
 
 def test_the_shared_tables_are_read_only():

@@ -88,8 +88,11 @@ def test_random_configurations_equal_the_numpy_lane(seed):
 
 
 @built
-@pytest.mark.parametrize("n", [1, 3, 511, 512, 513, 1025])
-@pytest.mark.parametrize("chunk", [1, 7, 512, 4096])
+@pytest.mark.parametrize(
+    "n, chunk",
+    [(n, chunk) for n in (1, 3, 511, 512, 513, 1025) for chunk in (7, 512, 4096)]
+    + [(1, 1), (3, 1), (40, 1), (1025, 1000)],
+)
 def test_sizes_and_chunk_edges(n, chunk):
     """N=1, odd N, the C block's edge (512) and chunks that cut it."""
     cfg = configurations(seed=n + chunk, blocks=(n + BLOCK - 1) // BLOCK)
@@ -320,7 +323,8 @@ def test_the_package_installs_without_a_compiler_and_runs_numpy(tmp_path):
     where, engine, positions = ran.stdout.split(" ", 2)
     assert str(env_dir) in where and engine == "numpy"
     assert positions.strip() == "[[8, 14, 6], [10, 6, 12]]"
-    assert not list(Path(where).parent.glob("cells/_step1982*"))
+    built_there = [p for p in Path(where).parent.glob("cells/_step1982*") if p.suffix != ".c"]
+    assert not built_there
 
 
 if __name__ == "__main__":  # pragma: no cover
