@@ -105,7 +105,7 @@ int main(int argc, char **argv) {
         m->pold = m->p;                                      /* INIT's TRACES */
     }
     struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
     for (long k = 0; k < n; k++) {
         machine *m = &ms[k];
         for (long t = 0; t < steps; t++) {
@@ -117,7 +117,7 @@ int main(int argc, char **argv) {
             m->pold = m->p;                                  /* TRACES */
         }
     }
-    clock_gettime(CLOCK_MONOTONIC, &t1);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
     printf("%.6f\n", (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
     FILE *f = fopen(argv[3], "wb");
     if (!f) return 1;
