@@ -1,10 +1,10 @@
 /* A straightforward single-threaded C version of the ASN step (blocks 303-317),
- * the yardstick of benchmarks/bench_batch.py.
+ * the yardstick of benchmarks/bench_batch.py and bench_compiled.py.
  *
  * Same arithmetic as src/asn (16-bit cells, star-slash through a 32-bit
  * product truncated toward zero, the LCG drawn 24 times a step), one machine at a
  * time, no tables. Runs N machines (RND 0..N-1) through MOVE-TO START, INIT
- * and STEPS steps with C 100 and STD 200, prints the seconds the steps took,
+ * and STEPS steps with C 100 and STD 200, prints the CPU seconds the steps took,
  * and writes the final state for the benchmark to compare with the batch
  * engine's.
  *
