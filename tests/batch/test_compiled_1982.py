@@ -1,5 +1,6 @@
 """The compiled 1982 step (asn.cells.compiled) against the numpy lane, array for array."""
 
+import importlib.util
 import os
 import shutil
 import subprocess
@@ -22,8 +23,9 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-ISAS = compiled.available()
-built = pytest.mark.skipif(not ISAS, reason="the compiled step is not built here")
+BUILT = importlib.util.find_spec("asn.cells._step1982") is not None
+ISAS = compiled.available() if BUILT else []
+built = pytest.mark.skipif(not BUILT, reason="the compiled step is not built here")
 RECORD = ("position", "payoff", "reinforcement", "distance2")
 STATE = ("position", "weights", "x", "s", "y", "rnd", "payoff", "old_payoff", "reinforcement")
 
@@ -46,7 +48,8 @@ def run(engine, isa, make, steps, every=0, record=RECORD, calls=1):
 
 
 def assert_equal(make, steps, every=0, record=RECORD, calls=1, isas=None):
-    """Every ISA's batch and recordings equal the numpy lane's, and differ from the start."""
+    """Every ISA's batch and recordings equal the numpy lane's."""
+    assert ISAS, "the extension is built but not loaded"
     want, want_out = run("numpy", None, make, steps, every, record, calls)
     for isa in isas or ISAS:
         got, got_out = run("c", isa, make, steps, every, record, calls)
@@ -211,6 +214,14 @@ def test_the_whole_census_equals_the_numpy_lane():
 
 
 @built
+def test_a_built_extension_is_loaded_and_runs(monkeypatch):
+    monkeypatch.delenv("ASN_ENGINE", raising=False)
+    monkeypatch.delenv("ASN_ISA", raising=False)
+    assert ISAS and compiled.load() is not None and compiled.isa() == ISAS[-1]
+    assert Lane1982(Batch(np.arange(3)), 0, 3).compiled
+
+
+@built
 def test_the_engine_report(monkeypatch):
     monkeypatch.delenv("ASN_ENGINE", raising=False)
     monkeypatch.delenv("ASN_ISA", raising=False)
@@ -252,6 +263,14 @@ def test_the_lane_runs_the_engine_reported(monkeypatch):
         (lambda lane: setattr(lane, "w", lane.w[:2].copy()), "contiguous int16"),
         (lambda lane: setattr(lane, "rnd", lane.rnd.astype(np.uint16)), "int64"),
         (lambda lane: setattr(lane, "x", np.asfortranarray(lane.x)), "contiguous"),
+        (
+            lambda lane: setattr(lane, "w", np.asfortranarray(lane.w)),
+            r"\(18, 6\), got int16 \(3, 6, 6\)",
+        ),
+        (
+            lambda lane: setattr(lane, "p", np.zeros(12, np.int16)[::2]),
+            r"\(1, 6\), got int16 \(1, 6\)",
+        ),
     ],
 )
 def test_the_call_refuses_arrays_of_the_wrong_kind(change, message):

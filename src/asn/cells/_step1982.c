@@ -5,8 +5,8 @@
    GAUSS and RANDOM (block 303), ACT and EVAL (block 313), REINF, UPDATE-WS
    and LEARN-NET (block 306), TRACES (block 308) and what STEPS records, the
    same arithmetic as asn.batch.lane1982's numpy words: 16-bit cells that
-   wrap at every + - *, star-slash as a 32-bit product divided toward zero (C's
-   integer division truncates so) then wrapped, RND a 16-bit LCG drawn 24
+   wrap at every + - *, star-slash `a b d` as a*b/d toward zero, then
+   wrapped (computed exactly, see step_body), RND a 16-bit LCG drawn 24
    times a step.  The tests hold the two lanes equal, array for array.
 
    Structure of arrays, machines innermost: a block of BLOCK machines is
@@ -23,6 +23,10 @@
 
 #include <stdint.h>
 #include <string.h>
+
+#if defined(_MSC_VER) && !defined(__clang__)
+#define restrict __restrict
+#endif
 
 typedef int16_t cell;
 

@@ -98,8 +98,8 @@ def _address(array: np.ndarray, dtype, shape: tuple[int, ...]) -> int:
 def _rows(lane, name: str, k: int) -> np.ndarray:
     """The lane's array `name` as rows of k cells (the weights' (3, 6, k) as (18, k))."""
     array = getattr(lane, name)
-    if name == "w" and array.shape == (3, 6, k):
-        return array.reshape(18, k)
+    if name == "w" and array.shape == (3, 6, k) and array.flags.c_contiguous:
+        return array.reshape(18, k)  # a view, never a copy
     return array.reshape(1, k) if array.ndim == 1 else array
 
 
