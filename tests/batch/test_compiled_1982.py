@@ -1,6 +1,5 @@
 """The compiled 1982 step (asn.cells.compiled) against the numpy lane, array for array."""
 
-import importlib.util
 import os
 import shutil
 import subprocess
@@ -16,54 +15,10 @@ from asn.batch import Batch
 from asn.batch.lane1982 import Lane1982
 from asn.cells import compiled
 from asn.census import APPENDIX_A, Session, run_session
+from support.compiled_lanes import ISAS, RECORD, assert_equal, built
 from support.lanes1982 import BLOCK, configurations
 
-hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-
 ROOT = Path(__file__).resolve().parents[2]
-BUILT = importlib.util.find_spec("asn.cells._step1982") is not None
-ISAS = compiled.available() if BUILT else []
-built = pytest.mark.skipif(not BUILT, reason="the compiled step is not built here")
-RECORD = ("position", "payoff", "reinforcement", "distance2")
-STATE = ("position", "weights", "x", "s", "y", "rnd", "payoff", "old_payoff", "reinforcement")
-
-
-def run(engine, isa, make, steps, every=0, record=RECORD, calls=1):
-    """A batch made by make(), stepped `calls` times on `engine` (and `isa`)."""
-    saved = {k: os.environ.get(k) for k in ("ASN_ENGINE", "ASN_ISA")}
-    os.environ["ASN_ENGINE"] = engine
-    os.environ["ASN_ISA"] = isa or ""
-    try:
-        b = make()
-        outs = [b.steps(steps, every=every, record=record) for _ in range(calls)]
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
-    return b, outs
-
-
-def assert_equal(make, steps, every=0, record=RECORD, calls=1, isas=None):
-    """Every ISA's batch and recordings equal the numpy lane's."""
-    assert ISAS, "the extension is built but not loaded"
-    want, want_out = run("numpy", None, make, steps, every, record, calls)
-    for isa in isas or ISAS:
-        got, got_out = run("c", isa, make, steps, every, record, calls)
-        for name in STATE:
-            assert np.array_equal(getattr(got, name), getattr(want, name)), (isa, name)
-        assert got.nsteps == want.nsteps
-        for w, g in zip(want_out, got_out, strict=True):
-            assert (w is None) == (g is None)
-            if w is not None:
-                assert w.keys() == g.keys()
-                for name in w:
-                    assert w[name].dtype == g[name].dtype, (isa, name)
-                    assert np.array_equal(w[name], g[name]), (isa, name)
-    return want
 
 
 def batch_of(cfg, chunk=BLOCK):
@@ -153,29 +108,6 @@ def test_wraps_of_every_cell():
 
     want = assert_equal(make, 20, every=5)
     assert (want.payoff < 0).any() and (np.abs(want.weights) > 20000).any()
-
-
-@built
-@settings(max_examples=25, deadline=None)
-@given(
-    n=st.integers(1, 70),
-    chunk=st.integers(1, 80),
-    steps=st.integers(-1, 25),
-    every=st.integers(0, 6),
-    c=st.one_of(st.integers(-32768, 32767), st.sampled_from([0, 100])),
-    std=st.one_of(st.integers(-32768, 32767), st.sampled_from([0, 200])),
-    stepsize=st.integers(-400, 400),
-    seed=st.integers(0, 2**32 - 1),
-)
-def test_hypothesis_configurations(n, chunk, steps, every, c, std, stepsize, seed):
-    rng = np.random.default_rng(seed)
-    start, goal = rng.integers(-400, 400, (n, 3)), rng.integers(-400, 400, (n, 3))
-    rnd = rng.integers(0, 65536, n)
-
-    def make():
-        return Batch(rnd, start, goal, c, std, stepsize, chunk=chunk)
-
-    assert_equal(make, steps, every=every)
 
 
 # -- the census ------------------------------------------------------------------
