@@ -225,6 +225,18 @@ def test_the_call_refuses_read_only_arrays_and_a_recording_too_small():
     out = {"payoff": np.zeros((1, 6), np.int16)}
     with pytest.raises(ValueError, match=r"\(2, 6\)"):
         compiled.step(lane, 2, 1, out, 0)
+    out = {"payoff": np.zeros((2, 6), np.int16)}
+    with pytest.raises(ValueError, match=r"machines -1..5 are not in a recording of 6"):
+        compiled.step(lane, 2, 1, out, -1)
+    assert not out["payoff"].any()
+
+
+@built
+def test_a_lane_of_no_machines_steps_and_records_nothing():
+    b = Batch(np.arange(3))
+    out = {"payoff": np.full((2, 3), 7, np.int16)}
+    compiled.step(Lane1982(b, 3, 3), 2, 1, out, 3)
+    assert (out["payoff"] == 7).all()
 
 
 @built
