@@ -240,12 +240,17 @@ def test_a_lane_of_no_machines_steps_and_records_nothing():
 
 
 @built
-@pytest.mark.parametrize("every, out", [(0, None), (1, None), (2, {}), (0, {"payoff": None})])
+@pytest.mark.parametrize(
+    "every, out", [(None, None), (0, None), (1, None), (2, {}), (0, {"payoff": None})]
+)
 def test_a_call_without_a_recording_records_nothing(every, out):
     """No `every`, or nothing to record in: the steps alone, as the numpy lane takes them."""
     lanes = [Lane1982(Batch(np.arange(9) * 7), 0, 9) for _ in range(2)]
     lanes[0].run_numpy(5, 0, None, 0, 9)
-    compiled.step(lanes[1], 5, every, out)
+    if every is None:
+        compiled.step(lanes[1], 5)  # the defaults: no recording
+    else:
+        compiled.step(lanes[1], 5, every, out)
     for name in ("pos", "w", "x", "s", "sgn", "rnd", "p", "pold", "r"):
         assert np.array_equal(getattr(lanes[0], name), getattr(lanes[1], name)), name
 
