@@ -1,10 +1,10 @@
 /* A straightforward single-threaded C version of the ASN step (blocks 303-317),
- * the yardstick of benchmarks/bench_batch.py.
+ * the yardstick of benchmarks/bench_batch.py and bench_compiled.py.
  *
  * Same arithmetic as src/asn (16-bit cells, star-slash through a 32-bit
  * product truncated toward zero, the LCG drawn 24 times a step), one machine at a
  * time, no tables. Runs N machines (RND 0..N-1) through MOVE-TO START, INIT
- * and STEPS steps with C 100 and STD 200, prints the seconds the steps took,
+ * and STEPS steps with C 100 and STD 200, prints the CPU seconds the steps took,
  * and writes the final state for the benchmark to compare with the batch
  * engine's.
  *
@@ -105,7 +105,7 @@ int main(int argc, char **argv) {
         m->pold = m->p;                                      /* INIT's TRACES */
     }
     struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
     for (long k = 0; k < n; k++) {
         machine *m = &ms[k];
         for (long t = 0; t < steps; t++) {
@@ -117,7 +117,7 @@ int main(int argc, char **argv) {
             m->pold = m->p;                                  /* TRACES */
         }
     }
-    clock_gettime(CLOCK_MONOTONIC, &t1);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
     printf("%.6f\n", (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
     FILE *f = fopen(argv[3], "wb");
     if (!f) return 1;

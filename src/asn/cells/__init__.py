@@ -6,7 +6,8 @@ ramps, and the FORTH-79 cell rules (wrap, `+ - *`, `*/`, `*/MOD`). Three
 modules, each rule written once: :mod:`~asn.cells.scalar` (one machine,
 plain ints), :mod:`~asn.cells.arrays` (numpy arrays of cells) and
 :mod:`~asn.cells.tables` (DIST, GAUSS and the ramps as tables over the
-65,536 RND states or cells). This package imports nothing else of asn.
+65,536 RND states or cells); beside them, the 1982 step compiled
+(:mod:`~asn.cells.compiled`, optional). This package imports nothing else of asn.
 
 The names here are the scalar rules (``from asn.cells import cell``).
 """
