@@ -19,6 +19,7 @@ import time
 
 from asn.experiments import pole as ex
 from asn.pole import kernel as pole_kernel
+from asn.pole import runs
 
 
 def main() -> None:
@@ -36,7 +37,7 @@ def main() -> None:
     total = cpu = 0.0
     for learner in ex.LEARNERS:
         start, used = time.perf_counter(), time.process_time()
-        lengths = ex.run(learner, seeds, args.trials, arithmetic=args.arithmetic)
+        lengths = runs.run(learner, seeds, args.trials, arithmetic=args.arithmetic)
         seconds = time.perf_counter() - start
         total += seconds
         cpu += time.process_time() - used
@@ -46,11 +47,11 @@ def main() -> None:
         f"load {os.getloadavg()[0]:.1f}"
     )
     start = time.perf_counter()
-    lanes = ex.run_batch("ase-ace", seeds, args.trials, args.numpy_cap, args.arithmetic)
+    lanes = runs.run_batch("ase-ace", seeds, args.trials, args.numpy_cap, args.arithmetic)
     numpy_seconds = time.perf_counter() - start
     line = f"numpy lanes, ase-ace, cap {args.numpy_cap}: {numpy_seconds:.2f} s"
     if pole_kernel.load() is not None:
-        compiled = ex.run_compiled("ase-ace", seeds, args.trials, args.numpy_cap, args.arithmetic)
+        compiled = pole_kernel.run_compiled("ase-ace", seeds, args.trials, args.numpy_cap, args.arithmetic)
         same = (compiled == lanes).all()
         line += f", equal to the compiled path: {bool(same)}"
     print(line)

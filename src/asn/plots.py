@@ -23,6 +23,7 @@ an axis that counts (learning steps) has integer ticks only
 from __future__ import annotations
 
 import io
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -282,6 +283,242 @@ def census_distance_figure(result: dict, reference: int = APPENDIX_A_RND):
         + (f" (dashed: rnd {reference})" if len(where) else ""),
     )
     legend_outside(ax)
+    return fig
+
+
+# == the experiments of Beyond 1982 ===========================================
+# Each experiment's record (asn.experiments.registry) names its function here:
+# NAME_figures(document) -> {file name: Figure}, drawn from its JSON document.
+
+
+Figures = Callable[[dict], dict]
+"""figures(document) -> {file name: matplotlib Figure}."""
+
+STYLES = ("-", "--", "-.", ":")
+
+
+def line_styles(count: int) -> list[tuple[str, str]]:
+    """(colour, line style) for `count` lines, every colour distinct: the
+    ten default colours, or for more lines the twenty of "tab20", whose
+    neighbours (a dark and a light shade of one hue) also differ in style.
+
+    >>> line_styles(2)
+    [('C0', '-'), ('C1', '-')]
+    """
+    if count <= 10:
+        return [(f"C{k}", "-") for k in range(count)]
+    from matplotlib import colormaps
+    from matplotlib.colors import to_hex
+
+    palette = colormaps["tab20"]
+    return [(to_hex(palette(k % 20)), STYLES[(k % 2) + 2 * (k // 20 % 2)]) for k in range(count)]
+
+
+def curves_figure(document: dict, title: str, styles: list[tuple[str, str]] | None = None):
+    """The median distance against learning steps, one line per curve (each
+    its own colour, or the (colour, line style) of `styles`), with its
+    quartiles shaded; the legend outside the axes."""
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
+
+    fig = Figure(figsize=(8, 4.5), layout="constrained")
+    ax = fig.add_subplot()
+    curves = document["curves"]
+    styles = styles or line_styles(len(curves))
+    for (name, curve), (colour, style) in zip(curves.items(), styles, strict=True):
+        steps = [curve["every"] * (i + 1) for i in range(len(curve["median"]))]
+        ax.fill_between(steps, curve["q25"], curve["q75"], color=colour, alpha=0.12)
+        ax.plot(steps, curve["median"], color=colour, linestyle=style, label=name)
+    ax.set_yscale("symlog", linthresh=1)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set(
+        xlabel="learning step",
+        ylabel="distance to the goal (median, quartiles)",
+        title=f"{title}, {document['states']:,} RND states",
+    )
+    ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    return fig
+
+
+def curves_and_frozen(name: str, key: str, title: str) -> Figures:
+    """The two PNGs --plot writes for an experiment of learning curves and
+    frozen rows: NAME-curves.png (curves_figure) and NAME-frozen.png
+    (frozen_figure, each row named by its `key`), both titled `title`."""
+
+    def figures(document: dict) -> dict:
+        return {
+            f"{name}-curves.png": curves_figure(document, title),
+            f"{name}-frozen.png": frozen_figure(document, key, title),
+        }
+
+    return figures
+
+
+def frozen_figure(document: dict, key: str, title: str):
+    """Each row's frozen-run distance: median with quartiles as bars."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(8, 4.5), layout="constrained")
+    ax = fig.add_subplot()
+    rows = document["rows"]
+    names = [str(row[key]) + (f" @ {tuple(row['goal'])}" if "goal" in row else "") for row in rows]
+    d = [row["frozen_distance"] if "frozen_distance" in row else row["distance"] for row in rows]
+    median = [x["median"] for x in d]
+    low = [x["median"] - x["q25"] for x in d]
+    high = [x["q75"] - x["median"] for x in d]
+    ax.barh(range(len(rows)), median, xerr=[low, high], color="C0", alpha=0.7)
+    ax.set_yticks(range(len(rows)), names, fontsize="small")
+    ax.invert_yaxis()
+    ax.set(
+        xlabel="final distance, frozen (median; bars: quartiles)",
+        title=f"{title}, {document['states']:,} RND states",
+    )
+    return fig
+
+
+def goal_figures(document: dict) -> dict:
+    """goal-distance.png: the distance to unseen goals, a bar a network."""
+    return {"goal-distance.png": frozen_figure(document, "network", "distance to unseen goals")}
+
+
+def representation_figures(document: dict) -> dict:
+    """representation-curves.png and representation-frozen.png."""
+    title = "ramps, boxes and tiles"
+    return {
+        "representation-curves.png": curves_figure(
+            document, title, representation_styles(document)
+        ),
+        "representation-frozen.png": frozen_figure(document, "encoder", title),
+    }
+
+
+def representation_styles(document: dict) -> list[tuple[str, str]]:
+    """One hue of "tab20" per encoder and size: its dark shade and a solid
+    line for C as given, its light shade and a dashed line for C scaled;
+    float64 rows dotted."""
+    from matplotlib import colormaps
+    from matplotlib.colors import to_hex
+
+    palette = colormaps["tab20"]
+    encoders = list(dict.fromkeys(row["encoder"] for row in document["rows"]))
+    out = []
+    for row in document["rows"]:
+        scaled = row.get("scale") == "scaled"
+        colour = to_hex(palette((2 * encoders.index(row["encoder"]) + scaled) % 20))
+        style = ":" if row.get("arithmetic") == "float" else ("--" if scaled else "-")
+        out.append((colour, style))
+    return out
+
+
+def critic_figures(document: dict) -> dict:
+    """critic-curves.png and critic-frozen.png, each row named by its
+    condition and arithmetic."""
+    rows = [_critic_named(row) for row in document["rows"]]
+    return _critic({**document, "rows": rows})
+
+
+_critic = curves_and_frozen("critic", "condition", "infrequent evaluation and the critic")
+
+
+def _critic_named(row: dict) -> dict:
+    """The row, its condition followed by its arithmetic where it has one."""
+    kind = row.get("arithmetic")
+    return {**row, "condition": f"{row['condition']}, {kind}"} if kind else row
+
+
+actuator_figures = curves_and_frozen("actuator", "actuator", "actuator modes")
+"""actuator-curves.png and actuator-frozen.png."""
+
+arithmetic_figures = curves_and_frozen("arithmetic", "arithmetic", "fixed point against float64")
+"""arithmetic-curves.png and arithmetic-frozen.png."""
+
+
+def layers_figures(document: dict) -> dict:
+    """layers-reached.png and layers-frozen.png."""
+    rows = [{**row, "network": _layers_label(row)} for row in document["rows"]]
+    return {
+        "layers-reached.png": reached_figure(document),
+        "layers-frozen.png": frozen_figure(
+            {**document, "rows": rows}, "network", "the obstacle task"
+        ),
+    }
+
+
+def reached_figure(document: dict):
+    """The share of states that get round in each episode, one line per row
+    (not the control's, of many more episodes), each its own colour, episodes
+    as integer ticks, the legend outside the axes."""
+    from matplotlib import colormaps
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
+
+    rows = document["rows"]
+    fig = Figure(figsize=(8, 4.5), layout="constrained")
+    ax = fig.add_subplot()
+    palette = colormaps["tab20" if len(rows) <= 20 else "turbo"]
+    for k, row in enumerate(rows):
+        shares = row["reached_by_episode"]
+        colour = palette(k if len(rows) <= 20 else k / max(1, len(rows) - 1))
+        ax.plot(
+            range(1, len(shares) + 1),
+            shares,
+            marker="o",
+            color=colour,
+            linestyle="--" if row.get("arithmetic") == "float" else "-",
+            label=_layers_label(row),
+        )
+    ax.set_ylim(0, 1)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set(
+        xlabel=f"episode ({document['episode_steps']} learning steps each)",
+        ylabel=f"share within {document['radius']:g} of the goal",
+        title=f"the obstacle task, {document['states']:,} RND states",
+    )
+    ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return fig
+
+
+def _layers_label(row: dict) -> str:
+    """A row's name, with its arithmetic where it has one."""
+    kind = row.get("arithmetic")
+    return f"{row['network']}, {kind}" if kind else row["network"]
+
+
+def pole_figures(document: dict) -> dict:
+    """pole.png."""
+    return {"pole.png": pole_figure(document)}
+
+
+def pole_figure(result: dict):
+    """A panel per task: the binned mean curve of each condition against trials.
+
+    BSA83's panel is on a log axis (its curves span 20 to 500,000 steps) and
+    shows the perfect controller's line; trials are counted in whole numbers.
+    """
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
+
+    from asn.experiments import pole
+
+    tasks = list(result["tasks"])
+    fig = Figure(figsize=(7 * len(tasks), 4.8), layout="constrained")
+    for i, task in enumerate(tasks):
+        block = result["tasks"][task]
+        ax = fig.add_subplot(1, len(tasks), i + 1)
+        for k, row in enumerate(block["conditions"]):
+            curve = pole.curve_of(row)
+            ends = [min(5 * (m + 1), result["trials"]) for m in range(len(curve))]
+            style = "--" if row["arithmetic"] == "fixed" else "-"
+            ax.plot(ends, curve, style, color=f"C{k}", marker=".", label=pole.label(row))
+        ax.axhline(block["cap"], color="grey", linewidth=0.8, label="perfect")
+        if task == "bsa83":
+            ax.set_yscale("log")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        ax.set_xlabel("TRIALS (a point per bin of 5)")
+        ax.set_ylabel("TIME STEPS UNTIL FAILURE (mean of runs)")
+        ax.set_title(f"{pole.TASK_TITLES[task]}, {result['runs']} runs, {block['scoring']}")
+        ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.suptitle("Cart-pole (after Barto, Sutton and Anderson 1983, Fig. 4)")
     return fig
 
 

@@ -2,6 +2,7 @@
 library, the figures drawn from a hand-made document, and the one-line
 refusals of --plot and of the library's errors."""
 
+import dataclasses
 import importlib
 import json
 import os
@@ -18,9 +19,11 @@ from asn.commands.experiments import goal as goal_command
 from asn.commands.experiments import layers as layers_command
 from asn.commands.experiments import representation as representation_command
 from asn.commands.parser import Parser
-from asn.experiments import actuator, arithmetic, common, goal, representation
+from asn.experiments import actuator, arithmetic, common, critic, goal, representation
 
 pytest.importorskip("matplotlib")
+
+from asn import plots  # noqa: E402
 
 # the defaults the README states for each experiment
 DEFAULTS = [
@@ -55,6 +58,12 @@ def short(monkeypatch):
     for module in (actuator, arithmetic, representation):
         monkeypatch.setattr(module, "SESSION", session)
         monkeypatch.setattr(module, "CURVE_EVERY", 10)
+
+
+def _patch(monkeypatch, module, field, value):
+    """The module's experiment record with one field replaced, for this test."""
+    record = dataclasses.replace(module.EXPERIMENT, **{field: value})
+    monkeypatch.setattr(module, "EXPERIMENT", record)
 
 
 def _main(argv, capsys):
@@ -137,7 +146,7 @@ def test_library_errors_are_one_line(error, monkeypatch, capsys):
     def fail(*args, **kwargs):
         raise error
 
-    monkeypatch.setattr(actuator, "run", fail)
+    _patch(monkeypatch, actuator, "run", fail)
     status, out, err = _main(["actuator", "--count", "1"], capsys)
     assert status == 1 and out == ""
     assert err == f"asn experiment actuator: {error}\n"
@@ -162,7 +171,7 @@ def test_the_job_gets_count_chunk_and_workers(monkeypatch, capsys):
             "curves": {},
         }
 
-    monkeypatch.setattr(arithmetic, "run", fake)
+    _patch(monkeypatch, arithmetic, "run", fake)
     status, out, _ = _main(["arithmetic", "--count", "5", "--chunk", "3"], capsys)
     assert status == 0
     assert seen["count"] == 5 and seen["chunk"] == 3 and seen["workers"] == 1
@@ -201,7 +210,7 @@ def _document():
 
 
 def test_curves_figure():
-    fig = command_common.curves_figure(_document(), "things")
+    fig = plots.curves_figure(_document(), "things")
     (ax,) = fig.axes
     lines = ax.get_lines()
     assert [line.get_label() for line in lines] == ["a", "b"]
@@ -222,7 +231,7 @@ def test_every_curve_has_its_own_colour_and_neighbours_differ_in_style(count):
     curves = {
         str(k): {"every": 1, "q25": [0.0], "median": [1.0], "q75": [2.0]} for k in range(count)
     }
-    fig = command_common.curves_figure({"states": 1, "curves": curves}, "t")
+    fig = plots.curves_figure({"states": 1, "curves": curves}, "t")
     lines = fig.axes[0].get_lines()
     pairs = [(line.get_color(), line.get_linestyle()) for line in lines]
     assert len(set(pairs)) == count
@@ -233,7 +242,7 @@ def test_every_curve_has_its_own_colour_and_neighbours_differ_in_style(count):
 
 
 def test_the_curves_legend_is_outside_the_axes_and_steps_are_integers():
-    fig = command_common.curves_figure(_document(), "things")
+    fig = plots.curves_figure(_document(), "things")
     (ax,) = fig.axes
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
@@ -244,7 +253,7 @@ def test_the_curves_legend_is_outside_the_axes_and_steps_are_integers():
 
 
 def test_frozen_figure():
-    fig = command_common.frozen_figure(_document(), "mode", "things")
+    fig = plots.frozen_figure(_document(), "mode", "things")
     (ax,) = fig.axes
     bars = ax.patches
     assert [b.get_width() for b in bars] == [2.0, 6.0]  # the medians, every row
@@ -260,15 +269,15 @@ def test_frozen_figure():
 @pytest.mark.parametrize(
     "module, names",
     [
-        (actuator_command, ["actuator-curves.png", "actuator-frozen.png"]),
-        (arithmetic_command, ["arithmetic-curves.png", "arithmetic-frozen.png"]),
-        (representation_command, ["representation-curves.png", "representation-frozen.png"]),
-        (critic_command, ["critic-curves.png", "critic-frozen.png"]),
-        (goal_command, ["goal-distance.png"]),
+        (actuator, ["actuator-curves.png", "actuator-frozen.png"]),
+        (arithmetic, ["arithmetic-curves.png", "arithmetic-frozen.png"]),
+        (representation, ["representation-curves.png", "representation-frozen.png"]),
+        (critic, ["critic-curves.png", "critic-frozen.png"]),
+        (goal, ["goal-distance.png"]),
     ],
 )
 def test_figure_names_and_titles(module, names):
-    figures = module.figures(_document())
+    figures = getattr(plots, module.EXPERIMENT.figures)(_document())
     assert list(figures) == names
     titles = {n: f.axes[0].get_title() for n, f in figures.items()}
     assert all(t.endswith(", 2,048 RND states") for t in titles.values())
@@ -348,7 +357,7 @@ SHARED_REACH = [
 @pytest.mark.parametrize("argv, want", SHARED_REACH)
 def test_the_shared_options_reach_the_library(argv, want, monkeypatch, capsys):
     seen = {}
-    monkeypatch.setattr(arithmetic, "run", _fake(seen))
+    _patch(monkeypatch, arithmetic, "run", _fake(seen))
     status, _, err = _main(["arithmetic", *argv], capsys)
     assert status == 0 and err == ""
     count = seen["count"]
@@ -363,13 +372,13 @@ def test_a_float_run_of_a_fixed_point_only_experiment_is_refused(monkeypatch, ca
         seen["ran"] = True
         return {}
 
-    monkeypatch.setattr(arithmetic, "run", fixed_only)
+    _patch(monkeypatch, arithmetic, "run", fixed_only)
     status, out, err = _main(["arithmetic", "--count", "1", "--arithmetic", "float"], capsys)
     assert status == 2 and out == "" and seen == {}
     assert err == (
         "asn experiment arithmetic: --arithmetic float: this experiment runs in fixed point only\n"
     )
-    monkeypatch.setattr(arithmetic, "run", lambda count, **job: _fake({})(count, **job))
+    _patch(monkeypatch, arithmetic, "run", lambda count, **job: _fake({})(count, **job))
     assert (
         command_common.shared_options(
             command_common.argparse.Namespace(arithmetic="fixed"), fixed_only
@@ -380,14 +389,12 @@ def test_a_float_run_of_a_fixed_point_only_experiment_is_refused(monkeypatch, ca
 
 def test_wide_reaches_a_table_that_has_a_long_form(monkeypatch, capsys):
     told = []
-    monkeypatch.setattr(arithmetic, "run", _fake({}))
-    monkeypatch.setattr(
-        arithmetic, "format_table", lambda d, wide=False: told.append(wide) or "t\n"
-    )
+    _patch(monkeypatch, arithmetic, "run", _fake({}))
+    _patch(monkeypatch, arithmetic, "table", lambda d, wide=False: told.append(wide) or "t\n")
     assert _main(["arithmetic", "--count", "1", "--wide"], capsys)[:2] == (0, "t\n")
     assert _main(["arithmetic", "--count", "1"], capsys)[:2] == (0, "t\n")
     assert told == [True, False]
-    monkeypatch.setattr(arithmetic, "format_table", lambda d: "short\n")
+    _patch(monkeypatch, arithmetic, "table", lambda d: "short\n")
     assert _main(["arithmetic", "--count", "1", "--wide"], capsys)[:2] == (0, "short\n")
 
 
@@ -415,7 +422,10 @@ def test_a_folder_that_cannot_be_made_is_one_line(tmp_path, capsys):
     blocker.write_text("")
     status, out, err = _main(["actuator", "--count", "1", "--plot", str(blocker / "sub")], capsys)
     assert status == 2 and out == ""
-    assert err == f"asn experiment actuator: cannot make the folder {blocker / 'sub'}: Not a directory\n"
+    assert (
+        err
+        == f"asn experiment actuator: cannot make the folder {blocker / 'sub'}: Not a directory\n"
+    )
 
 
 # (done, total machine-steps, states) -> what the bar is told: states of the count
@@ -544,15 +554,15 @@ def _rows():
 
 def test_every_figure_is_8_by_4_5_inches():
     figures = [
-        command_common.curves_figure(_curves(), "t"),
-        command_common.frozen_figure(_rows(), "network", "t"),
-        layers_command.reached_figure(_reached()),
+        plots.curves_figure(_curves(), "t"),
+        plots.frozen_figure(_rows(), "network", "t"),
+        plots.reached_figure(_reached()),
     ]
     assert [tuple(f.get_size_inches()) for f in figures] == [(8.0, 4.5)] * 3
 
 
 def test_the_curves_are_linear_within_one_of_zero():
-    ax = command_common.curves_figure(_curves(), "t").axes[0]
+    ax = plots.curves_figure(_curves(), "t").axes[0]
     assert ax.yaxis.get_transform().linthresh == 1
 
 
@@ -572,7 +582,7 @@ def _reached():
 
 
 def test_the_reached_figure():
-    (ax,) = layers_command.reached_figure(_reached()).axes
+    (ax,) = plots.reached_figure(_reached()).axes
     lines = ax.get_lines()
     assert [line.get_label() for line in lines] == ["one layer", "two layers"]
     assert [line.get_xdata().tolist() for line in lines] == [[1, 2, 3], [1, 2, 3]]
@@ -596,7 +606,7 @@ def test_the_reached_lines_have_each_their_colour_and_integer_ticks(count):
         }
         for k in range(count)
     ]
-    fig = layers_command.reached_figure({**_reached(), "rows": rows})
+    fig = plots.reached_figure({**_reached(), "rows": rows})
     (ax,) = fig.axes
     colours = [tuple(line.get_color()) for line in ax.get_lines()]
     assert len(set(colours)) == count
@@ -617,7 +627,7 @@ def test_the_layers_figures_are_named_and_titled():
             for row in _reached()["rows"]
         ],
     }
-    figures = layers_command.figures(document)
+    figures = plots.layers_figures(document)
     assert list(figures) == ["layers-reached.png", "layers-frozen.png"]
     frozen = figures["layers-frozen.png"].axes[0]
     assert frozen.get_title() == "the obstacle task, 4,096 RND states"
@@ -648,8 +658,8 @@ def _frozen_document(key):
     ],
 )
 def test_each_figure_is_titled_and_its_rows_named_by_its_key(name, key, title):
-    module = importlib.import_module(f"asn.commands.experiments.{name}")
-    figures = module.figures(_frozen_document(key))
+    record = importlib.import_module(f"asn.experiments.{name}").EXPERIMENT
+    figures = getattr(plots, record.figures)(_frozen_document(key))
     assert {f.axes[0].get_title() for f in figures.values()} == {f"{title}, 7 RND states"}
     frozen = [f for n, f in figures.items() if n != f"{name}-curves.png"]
     assert [t.get_text() for f in frozen for t in f.axes[0].get_yticklabels()] == ["x"]
@@ -662,10 +672,10 @@ def test_the_representation_curves_pair_a_hue_per_encoder():
         {"encoder": "boxes 4", "scale": "scaled", "arithmetic": "fixed"},
         {"encoder": "ramps", "scale": "as given", "arithmetic": "float"},
     ]
-    got = representation_command.styles({"rows": rows})
+    got = plots.representation_styles({"rows": rows})
     colours = [c for c, _ in got]
     assert [s for _, s in got] == ["-", "-", "--", ":"]
     assert colours[0] == colours[3] and len(set(colours[:3])) == 3
     curves = {str(k): {"every": 1, "q25": [0.0], "median": [1.0], "q75": [2.0]} for k in range(4)}
-    fig = command_common.curves_figure({"states": 1, "curves": curves}, "t", got)
+    fig = plots.curves_figure({"states": 1, "curves": curves}, "t", got)
     assert [(l.get_color(), l.get_linestyle()) for l in fig.axes[0].get_lines()] == got

@@ -1,14 +1,11 @@
 """`asn report`: the sections run in turn and timed, the page they make,
-and the command on a tiny configuration writing report.md, the JSON and
-the PNGs, each path told."""
+the command lines they carry (the command itself on a tiny configuration:
+tests/experiments/test_registry.py)."""
 
-import json
 
 import pytest
 
-from asn.census import Session
 from asn.commands import report as command
-from asn.experiments import actuator, arithmetic, critic, representation
 from asn.experiments.report import Outcome, Section, page, run_sections
 
 
@@ -82,53 +79,17 @@ def test_the_page():
     assert "quick run" not in full and "- total time: 1 min 15 s\n" in full
 
 
-TINY = {
-    "goal": {"count": 1, "train_steps": 20},
-    "representation": {"count": 1},
-    "critic": {"count": 1},
-    "actuator": {"count": 1},
-    "arithmetic": {"count": 1},
-    "layers": {"count": 1, "episodes": 1, "episode_steps": 20},
-    "pole": {"runs": 1, "trials": 2, "cap": 50},
-    "gantry": {"count": 1, "settle": 0.1},
-}
-
-
-def test_the_quick_sections_are_every_experiment_with_its_command():
+def test_the_sections_carry_each_experiments_command():
     sections = command.build_sections(True)
-    assert [s.name for s in sections] == list(command.QUICK)
     assert sections[0].command == "asn experiment goal --count 16 --train-steps 2000"
     full = command.build_sections(False)
     assert full[0].command == "asn experiment goal --count 4096 --train-steps 10000"
     assert full[3].command == "asn experiment actuator --count 16384"
     assert full[5].command == "asn experiment layers --count 256 --episodes 20 --episode-steps 500"
-
-
-def test_the_command_on_a_tiny_configuration(tmp_path, monkeypatch, capsys):
-    pytest.importorskip("matplotlib")
-    monkeypatch.setattr(command, "QUICK", TINY)
-    for module in (actuator, arithmetic, critic, representation):
-        monkeypatch.setattr(module, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
-        monkeypatch.setattr(module, "CURVE_EVERY", 10)
-    out = tmp_path / "new" / "report"
-    status = command.main(["--out", str(out), "--quick", "--no-progress"])
-    told, err = capsys.readouterr()
-    assert status == 0
-    assert all(line.startswith("asn report: gantry") for line in err.splitlines())
-    text = (out / "report.md").read_text()
-    assert text.startswith("# The laboratory's answers")
-    assert "- command: `asn report --out " in text and "- **quick run**" in text
-    for name in ("goal", "representation", "critic", "actuator", "arithmetic", "layers", "pole"):
-        assert f"## {name}: " in text
-        assert json.loads((out / f"{name}.json").read_text())
-        assert f"wrote {out / (name + '.json')}\n" in told
-    assert "## gantry: " in text
-    pngs = sorted(p.name for p in out.glob("*.png"))
-    assert (
-        "goal-distance.png" in pngs and "pole.png" in pngs and "representation-curves.png" in pngs
+    assert full[6].command == "asn experiment pole --runs 10 --trials 100 --cap 500000"
+    assert sections[7].command == (
+        "asn experiment gantry --count 1 --settle 0.1 --learn-steps 100,200 --frozen-steps 20"
     )
-    assert all(f"![{name}]({name})" in text for name in pngs)
-    assert told.endswith(f"wrote {out / 'report.md'}\n")
 
 
 def test_a_folder_that_cannot_be_made_is_one_line(tmp_path, capsys):

@@ -939,18 +939,21 @@ def test_boxes_agent_bad_input(call, error, message):
 
 from asn.commands import experiment as experiment_command  # noqa: E402
 from asn.experiments import pole as pole_experiment  # noqa: E402
+from asn.gym import cartpole as gym_cartpole  # noqa: E402
+from asn.gym import run_gym  # noqa: E402
+from asn.pole import runs as pole_runs  # noqa: E402
 
 
 @pytest.mark.parametrize("learner", POLE_LEARNERS)
 def test_gym_lanes_equal_single_cartpole_runs(learner):
     seeds = [3, 4, 5]
-    lanes = pole_experiment.run_gym(learner, seeds, 9)
+    lanes = run_gym(learner, seeds, 9)
     assert lanes.tolist() == [cartpole_trials(learner, seed, 9) for seed in seeds]
 
 
 def test_gym_lane_does_not_depend_on_the_others():
-    together = pole_experiment.run_gym("ase-ace", [7, 8], 6)
-    assert together[1].tolist() == pole_experiment.run_gym("ase-ace", [8], 6)[0].tolist()
+    together = run_gym("ase-ace", [7, 8], 6)
+    assert together[1].tolist() == run_gym("ase-ace", [8], 6)[0].tolist()
 
 
 @pytest.mark.parametrize(
@@ -963,7 +966,7 @@ def test_gym_lane_does_not_depend_on_the_others():
 )
 def test_gym_impossible_runs(learner, seeds, trials, message):
     with pytest.raises(pole_experiment.ExperimentError, match=message):
-        pole_experiment.run_gym(learner, seeds, trials)
+        run_gym(learner, seeds, trials)
 
 
 DEG_ = np.pi / 180
@@ -972,20 +975,20 @@ DEG_ = np.pi / 180
 def test_gym_boxes_of_live_lanes_and_a_past_limit_observation():
     corner = [-1.0, -0.6, -7 * DEG_, -60 * DEG_]  # box 0, a valid box
     past = [3.0, 0.0, 0.0, 0.0]  # past 2.4 m
-    boxes = pole_experiment._gym_boxes(np.array([corner, past]), np.array([True, False]))
+    boxes = gym_cartpole._boxes(np.array([corner, past]), np.array([True, False]))
     assert boxes.tolist() == [0, 0]
     with pytest.raises(pole_experiment.ExperimentError, match="past the failure limits"):
-        pole_experiment._gym_boxes(np.array([corner, past]), np.array([True, True]))
+        gym_cartpole._boxes(np.array([corner, past]), np.array([True, True]))
 
 
 def test_gym_fixed_lanes_are_their_own_runs():
-    together = pole_experiment.run_gym("ase-ace", [7, 8], 6, "fixed")
-    assert together[1].tolist() == pole_experiment.run_gym("ase-ace", [8], 6, "fixed")[0].tolist()
-    assert together.tolist() != pole_experiment.run_gym("ase-ace", [7, 8], 6).tolist()
+    together = run_gym("ase-ace", [7, 8], 6, "fixed")
+    assert together[1].tolist() == run_gym("ase-ace", [8], 6, "fixed")[0].tolist()
+    assert together.tolist() != run_gym("ase-ace", [7, 8], 6).tolist()
 
 
 def test_gym_trials_end_at_cartpole_s_truncation():
-    lengths = pole_experiment.run_gym("ase-ace", [1], 40)[0].tolist()
+    lengths = run_gym("ase-ace", [1], 40)[0].tolist()
     assert max(lengths) == 500 and all(1 <= n <= 500 for n in lengths)
 
 
@@ -1019,7 +1022,7 @@ def test_experiment_on_both_tasks(capsys, tmp_path):
         return condition["lengths"]
 
     assert lengths("gym", "ase") == [cartpole_trials("ase", seed, 3) for seed in (0, 1)]
-    assert lengths("bsa83", "ase") == pole_experiment.run_batch("ase", [0, 1], 3, 200).tolist()
+    assert lengths("bsa83", "ase") == pole_runs.run_batch("ase", [0, 1], 3, 200).tolist()
     assert experiment_command.main(argv) == 0
     lines = capsys.readouterr().out.splitlines()
     titles = [line for line in lines if line.startswith("pole, ")]

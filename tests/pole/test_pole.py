@@ -9,6 +9,8 @@ import pytest
 from asn.commands import experiment as experiment_command
 from asn.core.fixedpoint import Random
 from asn.experiments import pole as ex
+from asn.pole import agents
+from asn.pole import runs as pole_runs
 from asn.pole import cartpole as pole
 from asn.pole import kernel as pole_kernel
 
@@ -120,21 +122,21 @@ def test_reset():
 @pytest.mark.parametrize("learner", ["ase-ace", "ase"])
 def test_lanes_equal_scalar_runs(learner, arithmetic):
     seeds, trials, cap = ([0, 1, 2, 3], 12, 1500) if arithmetic == "float" else ([0, 3], 9, 400)
-    lanes = ex.run_batch(learner, seeds, trials=trials, cap=cap, arithmetic=arithmetic)
-    scalar = [ex.run_scalar(learner, seed, trials, cap, arithmetic) for seed in seeds]
+    lanes = pole_runs.run_batch(learner, seeds, trials=trials, cap=cap, arithmetic=arithmetic)
+    scalar = [pole_runs.run_scalar(learner, seed, trials, cap, arithmetic) for seed in seeds]
     assert lanes.tolist() == scalar
 
 
 def test_fixed_and_float_differ_and_the_baselines_do_not():
     for learner in ("ase-ace", "ase"):
         assert (
-            ex.run_batch(learner, [0, 1], 6, 500, "fixed").tolist()
-            != ex.run_batch(learner, [0, 1], 6, 500, "float").tolist()
+            pole_runs.run_batch(learner, [0, 1], 6, 500, "fixed").tolist()
+            != pole_runs.run_batch(learner, [0, 1], 6, 500, "float").tolist()
         )
     for learner in ("q", "random"):
         assert (
-            ex.run_batch(learner, [0, 1], 6, 500, "fixed").tolist()
-            == ex.run_batch(learner, [0, 1], 6, 500, "float").tolist()
+            pole_runs.run_batch(learner, [0, 1], 6, 500, "fixed").tolist()
+            == pole_runs.run_batch(learner, [0, 1], 6, 500, "float").tolist()
         )
 
 
@@ -146,20 +148,20 @@ def test_fixed_first_trial_pushes_by_the_listing_s_gauss():
     while pole.box(state) >= 0:
         state, steps = pole.step(state, 1 if source.gauss(100) >= 0 else -1), steps + 1
     for learner in ("ase-ace", "ase"):
-        assert ex.run_batch(learner, [9], 1, 10_000, "fixed")[0].tolist() == [steps]
+        assert pole_runs.run_batch(learner, [9], 1, 10_000, "fixed")[0].tolist() == [steps]
 
 
 def test_fixed_ase_with_ace_learns_to_balance_and_the_ase_alone_hardly():
-    lengths = ex.run("ase-ace", [0, 1, 2, 3], 100, cap=5000, arithmetic="fixed")
+    lengths = pole_runs.run("ase-ace", [0, 1, 2, 3], 100, cap=5000, arithmetic="fixed")
     assert lengths[:, :10].mean() < 50 and lengths[:, -10:].mean() > 1000
     assert (lengths[:, -1] == 5000).sum() >= 2
-    alone = ex.run("ase", [0, 1, 2, 3], 100, cap=5000, arithmetic="fixed")
+    alone = pole_runs.run("ase", [0, 1, 2, 3], 100, cap=5000, arithmetic="fixed")
     assert alone[:, -10:].mean() < 200
 
 
 def test_a_lane_does_not_depend_on_the_others():
-    together = ex.run_batch("ase-ace", [5, 6, 7], trials=10, cap=1000)
-    alone = ex.run_batch("ase-ace", [6], trials=10, cap=1000)
+    together = pole_runs.run_batch("ase-ace", [5, 6, 7], trials=10, cap=1000)
+    alone = pole_runs.run_batch("ase-ace", [6], trials=10, cap=1000)
     assert together[1].tolist() == alone[0].tolist()
 
 
@@ -169,13 +171,13 @@ def test_a_lane_does_not_depend_on_the_others():
 def test_compiled_equals_numpy_lanes(learner, arithmetic):
     seeds = [0, 1, 2]
     assert (
-        ex.run_compiled(learner, seeds, 15, 2500, arithmetic).tolist()
-        == ex.run_batch(learner, seeds, 15, 2500, arithmetic).tolist()
+        pole_kernel.run_compiled(learner, seeds, 15, 2500, arithmetic).tolist()
+        == pole_runs.run_batch(learner, seeds, 15, 2500, arithmetic).tolist()
     )
 
 
 def test_cap_ends_the_run_and_pads_it():
-    lengths = ex.run_batch("ase-ace", [0], trials=30, cap=60)
+    lengths = pole_runs.run_batch("ase-ace", [0], trials=30, cap=60)
     row = lengths[0].tolist()
     first = row.index(60)
     assert all(v < 60 for v in row[:first]) and row[first:] == [60] * (30 - first)
@@ -190,7 +192,7 @@ def test_first_trial_counts_the_failing_step(learner):
     state, steps = pole.START, 0
     while pole.box(state) >= 0:
         state, steps = pole.step(state, 1 if rng.standard_normal() >= 0 else -1), steps + 1
-    assert ex.run_batch(learner, [9], trials=1, cap=10_000)[0].tolist() == [steps]
+    assert pole_runs.run_batch(learner, [9], trials=1, cap=10_000)[0].tolist() == [steps]
 
 
 def test_experiment_shape_and_rerun_equal():
@@ -228,7 +230,7 @@ def test_experiment_shape_and_rerun_equal():
 def test_impossible_experiments(args, message):
     learner, runs, trials, cap = args
     with pytest.raises(ex.ExperimentError, match=message):
-        ex.run_batch(learner, list(range(runs)), trials, cap)
+        pole_runs.run_batch(learner, list(range(runs)), trials, cap)
     with pytest.raises(ex.ExperimentError, match=message):
         ex.experiment([learner], runs, trials, 0, cap)
 
@@ -274,7 +276,7 @@ def test_experiment_records_its_arithmetic():
     assert fixed["arithmetic"] == "fixed"
     ase, q = fixed["tasks"]["bsa83"]["conditions"]
     assert (ase["arithmetic"], q["arithmetic"]) == ("fixed", "float")
-    assert ase["lengths"] == ex.run_batch("ase", [0, 1], 3, 200, "fixed").tolist()
+    assert ase["lengths"] == pole_runs.run_batch("ase", [0, 1], 3, 200, "fixed").tolist()
     assert ex.experiment(["ase"], 2, 3, 0, 200)["arithmetic"] == "both"
 
 
@@ -304,8 +306,8 @@ def test_command_arithmetic_fixed(capsys):
 @pytest.mark.parametrize(
     "call",
     [
-        lambda: ex.make_agent("ase", 1, "double"),
-        lambda: ex.run_scalar("ase", 0, 1, 10, "double"),
+        lambda: agents.make_agent("ase", 1, "double"),
+        lambda: pole_runs.run_scalar("ase", 0, 1, 10, "double"),
         lambda: ex.experiment(["ase"], 1, 1, 0, 10, arithmetic="double"),
     ],
 )
@@ -322,7 +324,7 @@ def test_unknown_task():
 def test_gym_task_without_gymnasium_says_so_in_one_line(capsys, monkeypatch):
     monkeypatch.setitem(__import__("sys").modules, "gymnasium", None)
     with pytest.raises(ex.ExperimentError, match=r"needs gymnasium: pip install 'asn\[gym\]'"):
-        ex.run_gym("ase", [0], 1)
+        ex.experiment(["ase"], 1, 1, tasks=["gym"])
     for task in ("gym", "both"):
         status = experiment_command.main(["pole", "--runs", "1", "--trials", "1", "--task", task])
         captured = capsys.readouterr()

@@ -9,6 +9,7 @@ import pytest
 from asn.commands import experiment as experiment_command
 from asn.experiments import pole as ex
 from asn.pole import kernel as pole_kernel
+from asn.pole import runs as pole_runs
 
 TINY = ["pole", "--trials", "6", "--cap", "300"]
 
@@ -92,9 +93,7 @@ def test_the_tables_fit_80_columns_and_quote_the_paper(capsys):
 
 def test_the_table_s_figures_are_the_json_s(capsys):
     document = _json(capsys, TINY + ["--count", "3", "--arithmetic", "float"])
-    from asn.commands.experiments import pole as command
-
-    text = command.table(document)
+    text = ex.format_table(document)
     row = document["tasks"]["bsa83"]["conditions"][0]
     line = next(s for s in text.splitlines() if s.startswith("ase-ace float") and "(" in s)
     peak = row["run_cap"]["peak_bin"]
@@ -105,10 +104,10 @@ def test_the_table_s_figures_are_the_json_s(capsys):
 
 def test_the_bsa83_panel_is_on_a_log_axis_with_whole_trials(capsys):
     pytest.importorskip("matplotlib")
-    from asn.commands.experiments import pole as command
+    from asn import plots
 
     document = _json(capsys, ["pole", "--trials", "23", "--cap", "300", "--count", "2"])
-    fig = command.figure(document)
+    fig = plots.pole_figure(document)
     (ax,) = fig.axes
     assert ax.get_yscale() == "log"
     fig.canvas.draw()
@@ -132,27 +131,27 @@ def test_an_impossible_experiment_is_refused_before_any_run():
 @pytest.mark.parametrize("runs, trials, cap", [(0, 3, 10), (1, 0, 10), (1, 3, 0)])
 def test_the_compiled_path_refuses_an_impossible_run(runs, trials, cap):
     with pytest.raises(ex.ExperimentError, match="at least 1"):
-        ex.run_compiled("ase", list(range(runs)), trials, cap)
+        pole_kernel.run_compiled("ase", list(range(runs)), trials, cap)
 
 
 def test_without_the_kernel_the_numpy_lanes_run(monkeypatch):
-    expected = ex.run_batch("ase-ace", [0, 1], 8, 400)
+    expected = pole_runs.run_batch("ase-ace", [0, 1], 8, 400)
     monkeypatch.setattr(pole_kernel, "load", lambda: None)
     finished = []
-    assert (ex.run("ase-ace", [0, 1], 8, 400, done=lambda: finished.append(1)) == expected).all()
+    assert (pole_runs.run("ase-ace", [0, 1], 8, 400, done=lambda: finished.append(1)) == expected).all()
     assert finished == [1, 1]
     with pytest.raises(ex.ExperimentError, match="compiled pole kernel is not built"):
-        ex.run_compiled("ase-ace", [0], 8, 400)
+        pole_kernel.run_compiled("ase-ace", [0], 8, 400)
 
 
 @pytest.mark.skipif(pole_kernel.load() is None, reason="the extension is not built")
 @pytest.mark.parametrize("workers", [1, 3])
 def test_the_kernel_s_runs_land_in_their_own_rows_whatever_the_threads(workers):
     seeds = [4, 0, 9, 2]
-    together = ex.run_compiled("ase-ace", seeds, 12, 3000, workers=workers)
-    alone = np.stack([ex.run_compiled("ase-ace", [s], 12, 3000)[0] for s in seeds])
+    together = pole_kernel.run_compiled("ase-ace", seeds, 12, 3000, workers=workers)
+    alone = np.stack([pole_kernel.run_compiled("ase-ace", [s], 12, 3000)[0] for s in seeds])
     assert (together == alone).all()
-    assert (together == ex.run_batch("ase-ace", seeds, 12, 3000)).all()
+    assert (together == pole_runs.run_batch("ase-ace", seeds, 12, 3000)).all()
 
 
 @pytest.mark.parametrize(
@@ -166,9 +165,7 @@ def test_the_kernel_s_runs_land_in_their_own_rows_whatever_the_threads(workers):
     ],
 )
 def test_the_curve_table_prints_six_bins_first_and_last_among_them(bins, marks):
-    from asn.commands.experiments import pole as command
-
-    assert command._marks(bins) == marks
+    assert ex._marks(bins) == marks
 
 
 def test_the_gym_table_says_how_its_trials_end(capsys):

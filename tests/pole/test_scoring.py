@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from asn.experiments import pole as ex
+from asn.pole import runs as pole_runs
 from asn.pole import scoring
 
 # (trials as simulated, trials scored, run cap, scored, the trial the cap cut)
@@ -144,7 +145,7 @@ def test_a_perfect_controller_balances_to_the_cap_in_both_measures():
 def test_the_experiment_scores_its_own_runs_both_ways():
     result = ex.experiment(["ase-ace"], runs=2, trials=20, cap=400, arithmetic="float")
     row = result["tasks"]["bsa83"]["conditions"][0]
-    assert row["lengths"] == ex.run("ase-ace", [0, 1], 20, 400).tolist()
+    assert row["lengths"] == pole_runs.run("ase-ace", [0, 1], 20, 400).tolist()
     capped_runs = row["run_cap"]
     for raw, capped, cut in zip(
         row["lengths"], capped_runs["lengths"], capped_runs["interrupted_in_trial"], strict=True

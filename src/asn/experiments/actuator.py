@@ -19,6 +19,7 @@ import numpy as np
 
 from asn.census import APPENDIX_A
 from asn.core.config import ACTUATORS, Config
+from asn.experiments import Experiment
 from asn.experiments.common import (
     arithmetic_difference,
     arithmetics,
@@ -138,3 +139,17 @@ def differences_line(differences: dict) -> str:
     level = [name for name, d in differences.items() if not d["differ"]]
     told = f"fixed against float, frozen d: differ for {', '.join(apart) or 'none'}"
     return wrapped(told + (f"; no difference measured for {', '.join(level)}" if level else ""))
+
+
+COUNT = 16384  # a sample: all 65,536 take well over a minute on two cores
+
+EXPERIMENT = Experiment(
+    "actuator",
+    "the four actuator modes",
+    "the four actuator modes on Appendix A's task",
+    run,
+    format_table,
+    "actuator_figures",
+    defaults={"count": COUNT},
+    quick={"count": 32},
+)

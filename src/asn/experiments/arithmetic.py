@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from asn.census import APPENDIX_A
 from asn.core.config import ARITHMETICS, Config
+from asn.experiments import Experiment
 from asn.experiments.common import (
     arithmetic_difference,
     curve_figures,
@@ -93,3 +94,17 @@ def format_table(document: dict, wide: bool = False) -> str:
     if "learned_sign_test_p" in p:
         told += f" (paired sign test {p_text(p['learned_sign_test_p'])})"
     return table + wrapped(told)
+
+
+COUNT = 16384  # a sample: all 65,536 take well over a minute on two cores
+
+EXPERIMENT = Experiment(
+    "arithmetic",
+    "16-bit cells against float64",
+    "16-bit fixed point against float64",
+    run,
+    format_table,
+    "arithmetic_figures",
+    defaults={"count": COUNT},
+    quick={"count": 64},
+)

@@ -44,6 +44,7 @@ import numpy as np
 
 from asn.census import APPENDIX_A
 from asn.core.config import ARITHMETICS, Config
+from asn.experiments import Experiment
 from asn.experiments.common import curve_figures, figure_table, session_figures, sessions, states
 from asn.experiments.measures import bootstrap_interval, paired_sign_test, perfect_bound
 
@@ -239,3 +240,17 @@ def _legend(document: dict) -> str:
         f"over the states; p: paired sign test of d against '{document['baseline']}', "
         "same states;\npayoff: section 4's critic; ACE: BSA83's; tr: traces\n"
     )
+
+
+COUNT = 1024  # a sample: both arithmetics of 12 conditions
+
+EXPERIMENT = Experiment(
+    "critic",
+    "infrequent evaluation and the critic",
+    "infrequent evaluation, with and without the adaptive critic",
+    run,
+    format_table,
+    "critic_figures",
+    defaults={"count": COUNT},
+    quick={"count": 16},
+)

@@ -35,6 +35,7 @@ import numpy as np
 from asn.census import APPENDIX_A, TAIL, Session, period, spread_states
 from asn.core.machine import APPENDIX_A_RND, Machine
 from asn.core.plant import CartesianManipulator, PlantError
+from asn.experiments import Experiment
 
 SETTLES = (0.1, 0.025, 0.02, 0.01, 0.005, 0.002)
 """Settling times (simulated seconds per ACT) the experiment compares by default."""
@@ -262,8 +263,8 @@ def format_experiment(result: dict) -> str:
         f"The 1982 session from {result['runs']} RND states: median distance to the "
         "goal after learning\n"
         "and at the end of the frozen runs (all five), frozen runs stopped (period "
-        "1),\nruns equal to the crude arm's, steps lagging, runs diverged "
-        "and the first divergence,\nruns refused (beyond the travel).\n\n",
+        "1),\nruns equal to the crude arm's, steps lagging, runs diverged and the "
+        "first\ndivergence, runs refused (beyond the travel).\n\n",
         head,
     ]
     lines.append(_row("crude arm", result["crude"], None))
@@ -341,3 +342,49 @@ def plot_trajectory(path, runs: dict, rnd: int = APPENDIX_A_RND, frozen: int = 0
     fig.savefig(buffer, format="png", dpi=100)
     plt.close(fig)
     atomic_write_bytes(path, buffer.getvalue())
+
+
+# -- the record ----------------------------------------------------------------
+
+
+def run_sized(
+    count: int = COUNT,
+    settle: float | None = None,
+    learn_steps: str | None = None,
+    frozen_steps: int | None = None,
+) -> dict:
+    """The experiment at its command's sizes: `count` states of :func:`sample`,
+    one settling time (every one of :data:`SETTLES` if None), the learning
+    checkpoints as `--learn-steps` writes them ("100,200") and the frozen
+    runs' steps (Appendix A's where None)."""
+    session = APPENDIX_A
+    if learn_steps is not None:
+        steps = tuple(int(n) for n in str(learn_steps).split(","))
+        session = session.replace(learn_steps=steps)
+    if frozen_steps is not None:
+        session = session.replace(frozen_steps=frozen_steps)
+    settles = list(SETTLES) if settle is None else [settle]
+    return experiment(sample(count), settles, session=session)
+
+
+def available() -> str:
+    """Why the experiment cannot run here ("" when MuJoCo imports)."""
+    try:
+        from asn.plants.gantry import gantry_available
+
+        return gantry_available() or ""
+    except ImportError:
+        return "MuJoCo is not installed (pip install 'asn[gantry]')"
+
+
+EXPERIMENT = Experiment(
+    "gantry",
+    "the 1982 ASN on the MuJoCo gantry",
+    "the 1982 ASN on the MuJoCo gantry against the crude arm",
+    run_sized,
+    format_experiment,
+    defaults={"count": COUNT},
+    quick={"count": 1, "settle": 0.1, "learn_steps": "100,200", "frozen_steps": 20},
+    available=available,
+)
+"""Its pictures need the runs themselves, not the document: `asn experiment gantry --plot`."""

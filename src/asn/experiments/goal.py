@@ -47,6 +47,7 @@ import numpy as np
 from asn.census import FROZEN_STARTS, TAIL, learn, period
 from asn.core.config import RANGE, Config
 from asn.core.fixedpoint import N_STATES
+from asn.experiments import Experiment
 from asn.experiments.common import (
     ARITHMETIC_TITLES,
     Task,
@@ -342,3 +343,17 @@ def _compared_lines(compared: list[dict]) -> str:
         for c in compared
     )
     return wrapped("state by state (paired sign test on each state's mean d): " + told)
+
+
+COUNT = 4096  # a sample: all 65,536 take well over a minute on two cores
+
+EXPERIMENT = Experiment(
+    "goal",
+    "the moving goal",
+    "the moving goal: goal inputs against the 1982 network",
+    run,
+    format_table,
+    "goal_figures",
+    defaults={"count": COUNT, "train_steps": TRAIN_STEPS},
+    quick={"count": 16, "train_steps": 2000},
+)

@@ -68,6 +68,7 @@ import numpy as np
 from asn.core.actuators import block
 from asn.core.config import Config
 from asn.core.evaluation import FAILURE_PAYOFF, GOAL_PAYOFF
+from asn.experiments import Experiment
 from asn.experiments.common import (
     Task,
     chunks,
@@ -574,3 +575,17 @@ def _legend(document: dict) -> list[str]:
         "each start:",
         f"{fewest}.",
     ]
+
+
+COUNT = 256  # a sample: both arithmetics of 10 networks and the control
+
+EXPERIMENT = Experiment(
+    "layers",
+    "the obstacle, one layer and two",
+    "the obstacle task with one and two layers",
+    run,
+    format_table,
+    "layers_figures",
+    defaults={"count": COUNT, "episodes": EPISODES, "episode_steps": EPISODE_STEPS},
+    quick={"count": 8, "episodes": 4},
+)

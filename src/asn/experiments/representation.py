@@ -34,6 +34,7 @@ from asn.batch.arrays import encode as encode_array
 from asn.census import APPENDIX_A, Session
 from asn.core.config import RANGE, Config
 from asn.core.fixedpoint import N_STATES
+from asn.experiments import Experiment
 from asn.experiments.common import (
     Task,
     arithmetic_difference,
@@ -294,3 +295,17 @@ def _order_lines(order: list[dict]) -> str:
             f"most precise first ({key[0]}, C {key[1]}; < intervals apart, ~ not): {text}"
         )
     return lines
+
+
+COUNT = 1024  # a sample: all 65,536 take well over a minute on two cores
+
+EXPERIMENT = Experiment(
+    "representation",
+    "ramps, boxes and tiles",
+    "ramps against boxes against tiles",
+    run,
+    format_table,
+    "representation_figures",
+    defaults={"count": COUNT},
+    quick={"count": 16},
+)

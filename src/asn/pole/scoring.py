@@ -43,6 +43,9 @@ RUN_CAP = 500_000
 TRIALS = 100
 """BSA83's trials a run."""
 
+GYM_STEPS = 500
+"""Gymnasium's CartPole-v1 truncation (its registered max_episode_steps)."""
+
 BIN = 5
 """Figure 4's trials a point."""
 

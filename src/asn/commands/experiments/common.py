@@ -22,6 +22,7 @@ from pathlib import Path
 
 from asn.commands.arguments import positive_int, state_count, state_spec
 from asn.commands.jobs import JobError, add_run_arguments, make_folder, run_job
+from asn.experiments import Experiment
 from asn.experiments.common import ARITHMETIC_CHOICES, DEFAULT_CHUNK, states
 from asn.files import FileWriteError
 
@@ -119,18 +120,12 @@ def in_states(progress: Callable[[int, int], None], count: int):
     return tell
 
 
-def run_experiment(
-    name: str,
-    args: argparse.Namespace,
-    experiment: Callable[..., dict],
-    table: Callable[..., str],
-    figures: Figures | None = None,
-    **options,
-) -> int:
-    """Run experiment(states, executor=, workers=, chunk=, progress=, **options)
-    (and arithmetic= where asked); print `table` and each file written, write
-    the JSON and the figures; the exit status."""
-    label = f"experiment {name}"
+def run_experiment(record: Experiment, args: argparse.Namespace, **options) -> int:
+    """Run the record's run(states, executor=, workers=, chunk=, progress=,
+    **options) (and arithmetic= where asked); print its table and each file
+    written, write the JSON and the figures; the exit status."""
+    experiment, table, figures = record.run, record.table, figures_of(record)
+    label = f"experiment {record.name}"
 
     def job(executor, progress):
         _check_plot(args.plot)
@@ -196,83 +191,14 @@ def _write_figures(folder: str, figures: dict) -> list[Path]:
     return written
 
 
-STYLES = ("-", "--", "-.", ":")
-
-
-def line_styles(count: int) -> list[tuple[str, str]]:
-    """(colour, line style) for `count` lines, every colour distinct: the
-    ten default colours, or for more lines the twenty of "tab20", whose
-    neighbours (a dark and a light shade of one hue) also differ in style.
-
-    >>> line_styles(2)
-    [('C0', '-'), ('C1', '-')]
-    """
-    if count <= 10:
-        return [(f"C{k}", "-") for k in range(count)]
-    from matplotlib import colormaps
-    from matplotlib.colors import to_hex
-
-    palette = colormaps["tab20"]
-    return [(to_hex(palette(k % 20)), STYLES[(k % 2) + 2 * (k // 20 % 2)]) for k in range(count)]
-
-
-def curves_figure(document: dict, title: str, styles: list[tuple[str, str]] | None = None):
-    """The median distance against learning steps, one line per curve (each
-    its own colour, or the (colour, line style) of `styles`), with its
-    quartiles shaded; the legend outside the axes."""
-    from matplotlib.figure import Figure
-    from matplotlib.ticker import MaxNLocator
-
-    fig = Figure(figsize=(8, 4.5), layout="constrained")
-    ax = fig.add_subplot()
-    curves = document["curves"]
-    styles = styles or line_styles(len(curves))
-    for (name, curve), (colour, style) in zip(curves.items(), styles, strict=True):
-        steps = [curve["every"] * (i + 1) for i in range(len(curve["median"]))]
-        ax.fill_between(steps, curve["q25"], curve["q75"], color=colour, alpha=0.12)
-        ax.plot(steps, curve["median"], color=colour, linestyle=style, label=name)
-    ax.set_yscale("symlog", linthresh=1)
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
-    ax.set(
-        xlabel="learning step",
-        ylabel="distance to the goal (median, quartiles)",
-        title=f"{title}, {document['states']:,} RND states",
-    )
-    ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
-    return fig
-
-
-def curves_and_frozen(name: str, key: str, title: str) -> Figures:
-    """The two PNGs --plot writes for an experiment of learning curves and
-    frozen rows: NAME-curves.png (curves_figure) and NAME-frozen.png
-    (frozen_figure, each row named by its `key`), both titled `title`."""
+def figures_of(record: Experiment) -> Figures | None:
+    """The experiment's figures: its :mod:`asn.plots` function (None if it has none)."""
+    if not record.figures:
+        return None
 
     def figures(document: dict) -> dict:
-        return {
-            f"{name}-curves.png": curves_figure(document, title),
-            f"{name}-frozen.png": frozen_figure(document, key, title),
-        }
+        from asn import plots
+
+        return getattr(plots, record.figures)(document)
 
     return figures
-
-
-def frozen_figure(document: dict, key: str, title: str):
-    """Each row's frozen-run distance: median with quartiles as bars."""
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(8, 4.5), layout="constrained")
-    ax = fig.add_subplot()
-    rows = document["rows"]
-    names = [str(row[key]) + (f" @ {tuple(row['goal'])}" if "goal" in row else "") for row in rows]
-    d = [row["frozen_distance"] if "frozen_distance" in row else row["distance"] for row in rows]
-    median = [x["median"] for x in d]
-    low = [x["median"] - x["q25"] for x in d]
-    high = [x["q75"] - x["median"] for x in d]
-    ax.barh(range(len(rows)), median, xerr=[low, high], color="C0", alpha=0.7)
-    ax.set_yticks(range(len(rows)), names, fontsize="small")
-    ax.invert_yaxis()
-    ax.set(
-        xlabel="final distance, frozen (median; bars: quartiles)",
-        title=f"{title}, {document['states']:,} RND states",
-    )
-    return fig

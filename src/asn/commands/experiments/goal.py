@@ -6,10 +6,10 @@ import argparse
 
 from asn.commands.arguments import int_from, positive_int
 from asn.commands.experiments.common import add_arguments as add_common
-from asn.commands.experiments.common import frozen_figure, run_experiment
+from asn.commands.experiments.common import run_experiment
 from asn.experiments import goal
 
-DEFAULT_COUNT = 4096  # a sample: all 65,536 take well over a minute on two cores
+DEFAULT_COUNT = goal.COUNT
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -53,19 +53,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def figures(document: dict) -> dict:
-    """The PNG --plot writes."""
-    return {"goal-distance.png": frozen_figure(document, "network", "distance to unseen goals")}
-
-
 def run(args: argparse.Namespace) -> int:
     """Run the experiment; the exit status."""
     return run_experiment(
-        "goal",
+        goal.EXPERIMENT,
         args,
-        goal.run,
-        goal.format_table,
-        figures,
         train_steps=args.train_steps,
         every=args.every,
         tests=args.tests,
