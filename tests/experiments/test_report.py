@@ -108,6 +108,35 @@ def test_report_is_a_subcommand(capsys):
     assert SUBCOMMANDS["report"] == "asn.commands.report:main"
 
 
+def _missing_extra():
+    raise ModuleNotFoundError("MuJoCo is not installed (pip install 'asn[gantry]')")
+
+
+def test_a_missing_extra_skips_its_section_saying_why_and_the_others_run():
+    outcomes = run_sections(
+        [_section("a", _missing_extra), _section("b", lambda: {"n": 2})],
+        clock=iter([0.0, 1.0, 1.0, 3.0]).__next__,
+    )
+    assert [(o.skipped, o.failed, o.table) for o in outcomes] == [
+        ("MuJoCo is not installed (pip install 'asn[gantry]')", "", ""),
+        ("", "", "b: 2\n"),
+    ]
+    text = page(outcomes, command_line="c", version="1", quick=False)
+    assert "## a: the a\n\nNot run: MuJoCo is not installed (pip install 'asn[gantry]').\n" in text
+
+
+def test_a_sections_time_is_its_run_not_its_tables():
+    ticks = iter([0.0, 2.0, 50.0, 51.0]).__next__
+
+    def table(document):
+        ticks()  # formatting the table takes the clock from 2 s to 50 s
+        return "t\n"
+
+    section = Section("a", "the a", lambda: {"n": 1}, table, "asn x a")
+    (outcome,) = run_sections([section], clock=ticks)
+    assert outcome.seconds == 2.0 and outcome.table == "t\n"
+
+
 def test_a_section_is_timed_from_its_own_start():
     # the clock reads 100 s before the section and 103.5 s after: 3.5 s, not 203.5
     clock = iter([100.0, 103.5]).__next__
@@ -128,8 +157,11 @@ def test_the_page_carries_its_note():
         (12.34, "12.3 s"),
         (59.94, "59.9 s"),
         (60, "1 min 00 s"),
+        (59.96, "1 min 00 s"),
         (60.4, "1 min 00 s"),
+        (60.6, "1 min 01 s"),
         (61, "1 min 01 s"),
+        (119.5, "2 min 00 s"),
         (245, "4 min 05 s"),
         (3600, "60 min 00 s"),
     ],

@@ -233,6 +233,8 @@ BAD_RESETS = [
     ({"start": (1.5, 2, 3)}, "start must be 3 integers"),
     ({"goal": "abc"}, "goal must be 3 integers"),
     ({"begin": (1, 2, 3)}, "unknown reset option 'begin'"),
+    ({"start": None}, "start must be 3 integers in -32768..32767, not None"),
+    ({"goal": None}, "goal must be 3 integers in -32768..32767, not None"),
 ]
 
 
@@ -255,6 +257,14 @@ def test_reset_options_must_be_a_dict(options):
         vector.reset(options=options)
     with pytest.raises(ResetNeeded):  # nothing began
         env.step(np.array([1, 1, 1]))
+
+
+@pytest.mark.parametrize("limit", [0, -1, 2**31, 1.5, True])
+def test_the_vector_refuses_an_episode_limit_outside_1_to_2_31(limit):
+    message = f"max_episode_steps must be an integer in 1..2147483647, not {limit!r}"
+    with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):
+        ManipulatorVectorEnv(2, max_episode_steps=limit)
+    assert ManipulatorVectorEnv(2, max_episode_steps=1).max_steps == 1
 
 
 def test_the_registration_names_the_horizon_and_time_limit_truncates_there():

@@ -184,6 +184,20 @@ def test_cap_ends_the_run_and_pads_it():
     assert ex.summarise(lengths, 60)["trial_reaching_cap"] == [first + 1]
 
 
+@pytest.mark.parametrize("runner", ["batch", "compiled"])
+@pytest.mark.parametrize("learner", ex.LEARNERS)
+def test_a_trial_that_lasts_the_cap_is_the_cap_even_one_step_before_its_failure(runner, learner):
+    # the first trial fails at step `first`; capped one step before, the run
+    # stops at the cap: that trial and every later one count the cap
+    run = pole_runs.run_batch if runner == "batch" else pole_kernel.run_compiled
+    if runner == "compiled" and pole_kernel.load() is None:
+        pytest.skip("the compiled pole kernel is not built here")
+    first = int(run(learner, [4], 3, 10_000)[0, 0])
+    assert first > 2
+    assert run(learner, [4, 5], 3, first - 1)[0].tolist() == [first - 1] * 3
+    assert run(learner, [4], 3, first)[0, 0] == first
+
+
 @pytest.mark.parametrize("learner", ["ase-ace", "ase"])
 def test_first_trial_counts_the_failing_step(learner):
     # Until the first failure every weight is 0 (r = 0, and the critic's

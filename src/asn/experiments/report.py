@@ -61,9 +61,11 @@ def run_sections(
     clock: Clock | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> list[Outcome]:
-    """Each section run in turn and timed; `progress(done, total)` counts
-    sections. An error of one section (ValueError, OSError, an extra not
-    installed) is written in its place and the others still run."""
+    """Each section run in turn and timed (its run, not the formatting of
+    its table); `progress(done, total)` counts sections. An extra not
+    installed (ImportError) skips its section, saying why; an error of one
+    section (ValueError, OSError, RuntimeError) is written in its place; the
+    others still run."""
     import time
 
     now = clock or time.monotonic
@@ -81,7 +83,9 @@ def _run_one(section: Section, now: Clock) -> Outcome:
     start = now()
     try:
         document = section.run()
-    except (ValueError, OSError, ImportError, RuntimeError) as error:
+    except ImportError as error:  # an extra not installed: the section says which
+        return Outcome(section, seconds=now() - start, skipped=str(error).rstrip("."))
+    except (ValueError, OSError, RuntimeError) as error:
         return Outcome(section, seconds=now() - start, failed=f"{type(error).__name__}: {error}")
     seconds = now() - start
     return Outcome(section, document, section.table(document), seconds)
@@ -128,12 +132,13 @@ def _section(outcome: Outcome) -> list[str]:
 
 
 def _seconds(seconds: float) -> str:
-    """A duration as "12.3 s" or "4 min 05 s".
+    """A duration as "12.3 s" (under a minute once rounded to tenths) or
+    "4 min 05 s" (rounded to whole seconds).
 
-    >>> _seconds(12.34), _seconds(245)
-    ('12.3 s', '4 min 05 s')
+    >>> _seconds(12.34), _seconds(59.96), _seconds(60.6), _seconds(245)
+    ('12.3 s', '1 min 00 s', '1 min 01 s', '4 min 05 s')
     """
-    if seconds < 60:
+    if round(seconds, 1) < 60:
         return f"{seconds:.1f} s"
     minutes, rest = divmod(int(round(seconds)), 60)
     return f"{minutes} min {rest:02d} s"
