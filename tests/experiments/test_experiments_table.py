@@ -236,7 +236,7 @@ def test_session_figures_by_hand():
     session = Session(learn_steps=(5, 10), frozen_steps=8)
     frozen = [[0, 1, 2], [3, 0.5, 9]]
     result = _result([[4, 2, 6], [1, 3, 2]], frozen, [[1, 1, 2], [0, 3, 2]])
-    got = common.session_figures(result, session)
+    got = common.session_summary(result, session)
     assert got == {
         "built": True,
         "distance": {
@@ -274,7 +274,7 @@ def test_curve_figures_by_hand():
         {"curve": np.array([[1.0, 3.0, 5.0], [2.0, 2.0, 8.0]])},
         {"curve": np.array([[7.0]])},
     ]
-    got = common.curve_figures(["a", 3], results, 25)
+    got = common.curve_summary(["a", 3], results, 25)
     assert got == {
         "a": {"every": 25, "q25": [2.0, 2.0], "median": [3.0, 2.0], "q75": [4.0, 5.0]},
         "3": {"every": 25, "q25": [7.0], "median": [7.0], "q75": [7.0]},
@@ -961,7 +961,7 @@ def test_goals_for_are_the_seeded_generator_s(what, phase):
 
 def test_curve_figures_refuse_names_and_results_of_other_lengths():
     with pytest.raises(ValueError):
-        common.curve_figures(["a"], [{"curve": np.ones((1, 1))}] * 2, 10)
+        common.curve_summary(["a"], [{"curve": np.ones((1, 1))}] * 2, 10)
 
 
 # (choice, arithmetics run): --arithmetic as the library reads it

@@ -192,7 +192,7 @@ def test_the_session_bound_from_a_start_a_few_steps_out():
 
 def test_the_frozen_share_within_1_and_its_interval():
     from asn.census import APPENDIX_A
-    from asn.experiments.common import session_bound, session_figures
+    from asn.experiments.common import session_bound, session_summary
 
     # 100 states: 20 at 0.5, 20 at 1.0, 20 at 1.5, 40 at 3.0: 40% within 1
     frozen = np.array([[0.5] * 20 + [1.0] * 20 + [1.5] * 20 + [3.0] * 40])
@@ -202,7 +202,7 @@ def test_the_frozen_share_within_1_and_its_interval():
         "frozen_period": np.zeros((1, 100), dtype=np.int64),
     }
     session = APPENDIX_A.replace(learn_steps=(1,), frozen_steps=8)
-    figures = session_figures(result, session)
+    figures = session_summary(result, session)
     assert figures["built"] is True
     assert figures["frozen_within_1"] == 0.4
     low, high = figures["frozen_within_1_interval"]

@@ -23,10 +23,10 @@ from asn.experiments import Experiment
 from asn.experiments.common import (
     arithmetic_difference,
     arithmetics,
-    curve_figures,
+    curve_summary,
     figure_table,
     in_arithmetics,
-    session_figures,
+    session_summary,
     sessions,
     states,
     wrapped,
@@ -67,7 +67,7 @@ def run(count=None, *, arithmetic: str = ARITHMETIC, **job) -> dict:
     both = len(arithmetics(arithmetic)) > 1
     rows = [
         {"actuator": LABELS[c.actuator], "mode": c.actuator, "arithmetic": a}
-        | session_figures(result, SESSION)
+        | session_summary(result, SESSION)
         for (a, c), result in zip(pairs, results, strict=True)
     ]
     names = [f"{row['actuator']}, {row['arithmetic']}" if both else row["actuator"] for row in rows]
@@ -79,7 +79,7 @@ def run(count=None, *, arithmetic: str = ARITHMETIC, **job) -> dict:
         "rows": rows,
         "differences": _differences(results) if both else {},
         "control": control(SESSION),
-        "curves": curve_figures(names, results, CURVE_EVERY),
+        "curves": curve_summary(names, results, CURVE_EVERY),
     }
 
 

@@ -18,10 +18,10 @@ from asn.core.config import ARITHMETICS, Config
 from asn.experiments import Experiment
 from asn.experiments.common import (
     arithmetic_difference,
-    curve_figures,
+    curve_summary,
     figure_table,
     p_text,
-    session_figures,
+    session_summary,
     sessions,
     states,
     summary,
@@ -45,7 +45,7 @@ def run(count=None, *, arithmetic: str = "both", **job) -> dict:
     configs = [Config(arithmetic=a) for a in ARITHMETICS]
     fixed, floating = sessions(configs, rnds, session=SESSION, curve_every=CURVE_EVERY, **job)
     rows = [
-        {"arithmetic": a, **session_figures(r, SESSION)}
+        {"arithmetic": a, **session_summary(r, SESSION)}
         for a, r in zip(ARITHMETICS, (fixed, floating), strict=True)
     ]
     return {
@@ -54,7 +54,7 @@ def run(count=None, *, arithmetic: str = "both", **job) -> dict:
         "session": SESSION.as_dict(),
         "rows": rows,
         "paired": paired(fixed, floating),
-        "curves": curve_figures(ARITHMETICS, (fixed, floating), CURVE_EVERY),
+        "curves": curve_summary(ARITHMETICS, (fixed, floating), CURVE_EVERY),
     }
 
 

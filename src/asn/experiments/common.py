@@ -175,12 +175,12 @@ def run_session(
     if any(goal):
         move_goal(b, goal)
     out: dict[str, Any] = {"rnd": rnds.copy()}
-    out.update(learning_figures(b, session, curve_every))
-    out.update(frozen_figures(b, session))
+    out.update(learning_summary(b, session, curve_every))
+    out.update(frozen_summary(b, session))
     return out
 
 
-def learning_figures(b: Batch, session: Session, every: int) -> dict:
+def learning_summary(b: Batch, session: Session, every: int) -> dict:
     done, at, curve = 0, [], []
     for checkpoint in session.learn_steps:
         record = learn(b, checkpoint - done, every=every)
@@ -194,7 +194,7 @@ def learning_figures(b: Batch, session: Session, every: int) -> dict:
     return out
 
 
-def frozen_figures(b: Batch, session: Session) -> dict:
+def frozen_summary(b: Batch, session: Session) -> dict:
     ends, periods, final = [], [], []
     for tail in frozen_runs(b, session):
         ends.append(np.asarray(tail[-1]))
@@ -306,7 +306,7 @@ def session_bound(session: Session = APPENDIX_A, goal=(0, 0, 0)) -> dict:
     return {"distance": checkpoints, "frozen_distance": float(np.median(frozen))}
 
 
-def session_figures(result: dict, session: Session = APPENDIX_A, goal=(0, 0, 0)) -> dict:
+def session_summary(result: dict, session: Session = APPENDIX_A, goal=(0, 0, 0)) -> dict:
     """The figures of one configuration's session: distance at each
     checkpoint, frozen distance and frozen outcomes (JSON-ready), each
     median and share with its 95% interval over the states, and the bound
@@ -378,7 +378,7 @@ def sessions(
     return [merge(results[k * n : (k + 1) * n]) for k in range(len(configs))]
 
 
-def curve_figures(names: Sequence[str], results: Sequence[dict], every: int) -> dict:
+def curve_summary(names: Sequence[str], results: Sequence[dict], every: int) -> dict:
     """The median and quartiles of each result's distance curve, by name."""
     out = {}
     for name, result in zip(names, results, strict=True):

@@ -45,7 +45,7 @@ import numpy as np
 from asn.census import APPENDIX_A
 from asn.core.config import ARITHMETICS, Config
 from asn.experiments import Experiment
-from asn.experiments.common import curve_figures, figure_table, session_figures, sessions, states
+from asn.experiments.common import curve_summary, figure_table, session_summary, sessions, states
 from asn.experiments.measures import bootstrap_interval, paired_sign_test, perfect_bound
 
 __all__ = [
@@ -131,7 +131,7 @@ def run(count: int | None = None, *, arithmetic: str = "both", **job) -> dict:
         "baseline": BASELINE,
         "bound": bound(),
         "rows": rows,
-        "curves": curve_figures([f"{n}, {k}" for n, k in names], results, CURVE_EVERY),
+        "curves": curve_summary([f"{n}, {k}" for n, k in names], results, CURVE_EVERY),
     }
 
 
@@ -147,7 +147,7 @@ def bound() -> dict:
 def _row(name: str, kind: str, by_name: dict) -> dict:
     """One condition's session figures, intervals and paired test."""
     result = by_name[(name, kind)]
-    row = {"condition": name, "arithmetic": kind, **session_figures(result, SESSION)}
+    row = {"condition": name, "arithmetic": kind, **session_summary(result, SESSION)}
     if result is None:
         return row
     last = result["distance"][-1]

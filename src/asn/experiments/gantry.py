@@ -138,7 +138,7 @@ def _median(values: Sequence[float]) -> float | None:
     return float(np.median(values)) if len(values) else None
 
 
-def _plant_figures(runs: Sequence[Run], session: Session) -> dict:
+def _plant_summary(runs: Sequence[Run], session: Session) -> dict:
     """Distances at each checkpoint and the frozen runs' ends and periods."""
     done = [r for r in runs if r.refused is None]
     learn = [
@@ -165,7 +165,7 @@ def _plant_figures(runs: Sequence[Run], session: Session) -> dict:
     return {"learn": learn, "frozen": frozen}
 
 
-def _settle_figures(
+def _settle_summary(
     settle: float, runs: Sequence[Run], crude: Sequence[Run], session: Session
 ) -> dict:
     pairs = [(g, c) for g, c in zip(runs, crude, strict=False) if g.refused is None]
@@ -178,7 +178,7 @@ def _settle_figures(
     )
     return {
         "settle": settle,
-        **_plant_figures(runs, session),
+        **_plant_summary(runs, session),
         "equal": sum(g.same_as(c) for g, c in pairs),
         "refused": [{"rnd": r.rnd, "why": r.refused} for r in runs if r.refused],
         "lag_steps": sum(g.lag for g, _ in pairs),
@@ -236,8 +236,8 @@ def experiment(
         "runs": len(rnds),
         "session": session.as_dict(),
         "distance": "Euclidean distance to the goal, sqrt of the exact payoff",
-        "crude": _plant_figures(crude, session),
-        "gantry": [_settle_figures(s, gantry[s], crude, session) for s in settles],
+        "crude": _plant_summary(crude, session),
+        "gantry": [_settle_summary(s, gantry[s], crude, session) for s in settles],
     }
 
 

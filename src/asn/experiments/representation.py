@@ -40,15 +40,15 @@ from asn.experiments.common import (
     arithmetic_difference,
     arithmetics,
     chunks,
-    curve_figures,
+    curve_summary,
     figure_table,
-    frozen_figures,
-    learning_figures,
+    frozen_summary,
+    learning_summary,
     make_batch,
     merge,
     move_goal,
     run_tasks,
-    session_figures,
+    session_summary,
     states,
     wrapped,
 )
@@ -144,8 +144,8 @@ def run_placed(rnds, config: Config, session: Session, curve_every: int = 0) -> 
     b = make_batch(rnds, config, start=session.start, c=session.c, std=session.std, r=session.r)
     move_goal(b, goals_of(rnds))
     out: dict = {"rnd": rnds.copy()}
-    out.update(learning_figures(b, session, curve_every))
-    out.update(frozen_figures(b, session))
+    out.update(learning_summary(b, session, curve_every))
+    out.update(frozen_summary(b, session))
     return out
 
 
@@ -195,7 +195,7 @@ def run(
             "c": c,
             "inputs": config.inputs,
             "arithmetic": a,
-            **session_figures(result, SESSION, goals),
+            **session_summary(result, SESSION, goals),
         }
         for (a, config, scale, c), result in zip(cases, merged, strict=True)
     ]
@@ -210,7 +210,7 @@ def run(
         "rows": rows,
         "order": _order(rows),
         "differences": _differences(cases, merged),
-        "curves": curve_figures(names, merged, CURVE_EVERY),
+        "curves": curve_summary(names, merged, CURVE_EVERY),
     }
 
 
