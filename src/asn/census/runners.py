@@ -1,11 +1,14 @@
-"""The census and sweep runners: chunks of RND states on an executor.
+"""The runners of the census, the sweep and the experiments: chunks of RND states on an executor.
 
-Not in the listing. The work is split into chunks of states, each a task
-(a session and its states) run on a :mod:`concurrent.futures` executor: a
-local process pool by default, or whatever executor the caller made (a Dask
-cluster's ``client.get_executor()``, say; making the client is the command
-line's job). Chunks are merged in order (:mod:`asn.census.merge`), so the
-result is the same whichever executor ran it.
+Not in the listing. The work is split into chunks of states
+(:func:`chunk_states`, :data:`DEFAULT_CHUNK` a chunk), each a :class:`Task`
+(a function, its parameters and its states) run on a
+:mod:`concurrent.futures` executor (:func:`execute`): a local process pool
+by default, or whatever executor the caller made (a Dask cluster's
+``client.get_executor()``, say; making the client is the command line's
+job). Chunks are merged in order (:mod:`asn.census.merge`), so the result
+is the same whichever executor ran it. :func:`states` is what every runner
+takes as its states: all, a count spread over 0..65535, or the states named.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -20,6 +24,7 @@ import numpy as np
 from asn.census.merge import merge
 from asn.census.phases import run_session
 from asn.census.session import APPENDIX_A, Session
+from asn.census.states import spread_states
 from asn.core.fixedpoint import N_STATES
 
 DEFAULT_CHUNK = 4096  # RND states per task
@@ -27,7 +32,23 @@ DEFAULT_CHUNK = 4096  # RND states per task
 ProgressFunction = Callable[[int, int], None]
 """Told (machine-steps done, machine-steps in all) as a job goes."""
 
-Task = tuple[Session, np.ndarray]
+
+@dataclass(frozen=True)
+class Task:
+    """One unit of work: function(rnds, **params) on a chunk of states.
+
+    `steps` is the machine-steps one state costs (for progress); `function`
+    must be a module-level function, so that a process pool or a Dask
+    worker can run it.
+    """
+
+    function: Callable[..., dict]
+    params: tuple[tuple[str, Any], ...]
+    rnds: np.ndarray
+    steps: int
+
+    def run(self) -> dict:
+        return self.function(self.rnds, **dict(self.params))
 
 
 def census(
@@ -53,7 +74,7 @@ def census(
     counts machine-steps.
     """
     session = _session(session, learn_steps, c, std, curve_every)
-    tasks = [(session, piece) for piece in chunk_states(states(rnds), chunk)]
+    tasks = [_session_task(session, piece) for piece in chunk_states(states(rnds), chunk)]
     return merge(_run_tasks(tasks, executor, workers, progress))
 
 
@@ -80,7 +101,7 @@ def sweep(
     if not grid:
         raise ValueError("the grid is empty")
     pieces = chunk_states(states(rnds), chunk)
-    tasks = [(base.replace(c=c, std=s), piece) for c, s in grid for piece in pieces]
+    tasks = [_session_task(base.replace(c=c, std=s), piece) for c, s in grid for piece in pieces]
     results = _run_tasks(tasks, executor, workers, progress)
     n = len(pieces)
     return [
@@ -96,11 +117,19 @@ def _session(session, learn_steps, c, std, curve_every) -> Session:
     return session.replace(**changes) if changes else session
 
 
-def states(rnds) -> np.ndarray:
-    """The RND states to run: all 65,536 for None, else `rnds` checked
-    (none, or one outside 0..65535, is refused)."""
+def states(rnds=None) -> np.ndarray:
+    """The RND states to run: all 65,536 for None, a count of them spread
+    evenly (45974 among them, :func:`asn.census.spread_states`), or a
+    sequence of states (census's --rnds), checked (none, or one outside
+    0..65535, is refused).
+
+    >>> states(3).tolist(), states([7, 9]).tolist(), len(states())
+    ([2283, 24128, 45974], [7, 9], 65536)
+    """
     if rnds is None:
         return np.arange(N_STATES, dtype=np.int64)
+    if np.ndim(rnds) == 0:
+        return spread_states(int(rnds))
     chosen = np.asarray(rnds, dtype=np.int64).reshape(-1)
     if chosen.size == 0:
         raise ValueError("no RND states to run")
@@ -118,25 +147,28 @@ def chunk_states(states: np.ndarray, chunk: int | None) -> list[np.ndarray]:
     return [states[i : i + chunk] for i in range(0, len(states), chunk)]
 
 
+def _session_task(session: Session, rnds: np.ndarray) -> Task:
+    return Task(run_session, (("session", session),), rnds, session.steps_per_run())
+
+
 def _run_tasks(
     tasks: list[Task],
     executor: Executor | None,
     workers: int | None,
     progress: ProgressFunction | None,
 ) -> list[dict]:
-    """Run (session, rnds) tasks; results in the order of the tasks."""
-    costs = [len(rnds) * session.steps_per_run() for session, rnds in tasks]
-    return execute(_run_task, tasks, costs, executor, workers, progress, here=_run_task_telling)
+    """Run the sessions' tasks; results in the order of the tasks."""
+    costs = [len(task.rnds) * task.steps for task in tasks]
+    return execute(run_task, tasks, costs, executor, workers, progress, here=_run_task_telling)
 
 
-def _run_task(task: Task) -> dict:
-    session, rnds = task
-    return run_session(rnds, session)
+def run_task(task: Task) -> dict:
+    """The task's result (module-level, for a process pool)."""
+    return task.run()
 
 
 def _run_task_telling(task: Task, tell: Callable[[int], None]) -> dict:
-    session, rnds = task
-    return run_session(rnds, session, tell)
+    return task.function(task.rnds, **dict(task.params), progress=tell)
 
 
 def execute(

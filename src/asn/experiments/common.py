@@ -28,17 +28,14 @@ from __future__ import annotations
 import textwrap
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from asn.batch import Batch
-from asn.census import APPENDIX_A, Session, frozen_runs, learn, period, spread_states
-from asn.census.runners import chunk_states, execute
-from asn.census.runners import states as runner_states
+from asn.census import APPENDIX_A, Session, frozen_runs, learn, period
+from asn.census.runners import DEFAULT_CHUNK, Task, chunk_states, execute, run_task, states
 from asn.core.config import ARITHMETICS, Config
-from asn.core.fixedpoint import N_STATES
 from asn.experiments.measures import bootstrap_interval, paired_sign_test, perfect_bound, separated
 
 __all__ = [
@@ -58,8 +55,6 @@ __all__ = [
     "session_bound",
     "interval",
 ]
-
-DEFAULT_CHUNK = 2048  # RND states per task
 
 ProgressFunction = Callable[[int, int], None]
 """Told (machine-steps done, machine-steps in all) as a job goes."""
@@ -87,38 +82,6 @@ def in_arithmetics(configs: Sequence[Config], choice: str) -> list[tuple[str, Co
     """Each configuration in each arithmetic of `choice`, the arithmetic
     varying slowest: (arithmetic, configuration) pairs."""
     return [(a, config.replace(arithmetic=a)) for a in arithmetics(choice) for config in configs]
-
-
-@dataclass(frozen=True)
-class Task:
-    """One unit of work: function(rnds, **params) on a chunk of states.
-
-    `steps` is the machine-steps one state costs (for progress); `function`
-    must be a module-level function, so that a process pool or a Dask
-    worker can run it.
-    """
-
-    function: Callable[..., dict]
-    params: tuple[tuple[str, Any], ...]
-    rnds: np.ndarray
-    steps: int
-
-    def run(self) -> dict:
-        return self.function(self.rnds, **dict(self.params))
-
-
-def states(count=None) -> np.ndarray:
-    """All 65,536 RND states, `count` spread evenly (45974 among them), or,
-    for a sequence of states (census's --rnds), those states, checked.
-
-    >>> states(3).tolist(), states([7, 9]).tolist()
-    ([2283, 24128, 45974], [7, 9])
-    """
-    if count is None:
-        return np.arange(N_STATES, dtype=np.int64)
-    if np.ndim(count) == 0:
-        return spread_states(int(count))
-    return runner_states(count)
 
 
 def options_of(config: Config) -> dict[str, Any]:
@@ -228,11 +191,7 @@ def run_tasks(
     `progress(done, total)` counts machine-steps as tasks end.
     """
     costs = [len(task.rnds) * task.steps for task in tasks]
-    return execute(_run_task, tasks, costs, executor, workers, progress)
-
-
-def _run_task(task: Task) -> dict:
-    return task.run()
+    return execute(run_task, tasks, costs, executor, workers, progress)
 
 
 def merge(pieces: Sequence[dict]) -> dict:
