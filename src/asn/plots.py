@@ -11,7 +11,13 @@ no global state); :func:`save_png` writes one as a PNG file, and ``asn plot
 - :func:`weights_figure`: the weights w_ji as a heat map (after learning);
 - :func:`census_learning_figure` and :func:`census_distance_figure`: for a
   census, the median and quartiles of the exact payoff against learning
-  steps, and the distances at each checkpoint.
+  steps, and the distances at each checkpoint;
+- the experiments' figures, drawn from an experiment's JSON document:
+  ``NAME_figures(document) -> {file name: Figure}`` for each experiment
+  whose record (:mod:`asn.experiments.registry`) names it, over
+  :func:`curves_figure` (learning curves), :func:`frozen_figure` (frozen
+  runs as bars), :func:`reached_figure` (the obstacle's episodes) and
+  :func:`pole_figure` (the cart-pole's Figure 4).
 
 Every figure is checked alike (tests/commands/test_figure_artists.py): each
 labelled line has a colour of its own (:func:`colours`), the legend sits
@@ -40,6 +46,17 @@ __all__ = [
     "weights_figure",
     "census_learning_figure",
     "census_distance_figure",
+    "curves_figure",
+    "frozen_figure",
+    "reached_figure",
+    "pole_figure",
+    "goal_figures",
+    "representation_figures",
+    "critic_figures",
+    "actuator_figures",
+    "arithmetic_figures",
+    "layers_figures",
+    "pole_figures",
     "save_png",
     "check_matplotlib",
 ]

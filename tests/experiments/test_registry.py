@@ -48,7 +48,7 @@ def test_each_record_is_complete(record):
         pytest.importorskip("matplotlib")
         from asn import plots
 
-        assert callable(getattr(plots, record.figures))
+        assert record.figures in plots.__all__ and callable(getattr(plots, record.figures))
 
 
 @pytest.mark.parametrize("record", EXPERIMENTS, ids=NAMES)
