@@ -239,7 +239,7 @@ def summarise(lengths: np.ndarray, cap: int, run_cap: bool = True, intervals: bo
         "mean": lengths.mean(axis=0).tolist(),
         "total_steps": int(lengths.sum()),
         "trial_reaching_cap": reached,
-        "reached_cap": _figure([t is not None for t in reached], share, intervals),
+        "reached_cap": _statistic([t is not None for t in reached], share, intervals),
     }
     if not run_cap:
         summary["bins"] = scoring.bins(lengths).mean(axis=0).tolist()
@@ -252,9 +252,9 @@ def summarise(lengths: np.ndarray, cap: int, run_cap: bool = True, intervals: bo
         "lengths": capped.tolist(),
         "interrupted_in_trial": interrupted,
         "bins": per_run.mean(axis=0).tolist(),
-        "cut_by_cap": _figure([t is not None for t in interrupted], share, intervals),
-        "peak_bin": _figure(per_run, _peak, intervals),
-        "last_bin": _figure(per_run[:, -1], np.mean, intervals),
+        "cut_by_cap": _statistic([t is not None for t in interrupted], share, intervals),
+        "peak_bin": _statistic(per_run, _peak, intervals),
+        "last_bin": _statistic(per_run[:, -1], np.mean, intervals),
     }
     return summary
 
@@ -264,7 +264,7 @@ def _peak(per_run: np.ndarray) -> float:
     return float(per_run.mean(axis=0).max())
 
 
-def _figure(values, statistic, intervals: bool) -> dict:
+def _statistic(values, statistic, intervals: bool) -> dict:
     """A statistic over runs (a row of `values` each) and its 95% bootstrap interval,
     resampling the runs (:func:`asn.experiments.measures.bootstrap_interval` over their
     indices)."""
