@@ -29,6 +29,11 @@ TINY = {
 """Sizes smaller than --quick's, each a size of the record."""
 
 
+def test_an_experiment_runs_here_unless_it_says_why_not():
+    record = Experiment("x", "the x", "what x measures", dict, str)
+    assert record.available() == "" and record.figures == "" and record.sizes(True) == {}
+
+
 def test_the_registry_is_every_library_module_with_a_record_once():
     assert len(set(NAMES)) == len(NAMES) == 8
     for record in EXPERIMENTS:
@@ -43,7 +48,10 @@ def test_each_record_is_complete(record):
     assert record.title and record.about and record.defaults and record.quick
     assert set(record.defaults) | set(record.quick) >= set(TINY[record.name])
     assert record.sizes(True) == {**record.defaults, **record.quick}
-    assert record.sizes(False) == dict(record.defaults) and record.sizes() is not record.defaults
+    assert record.sizes() == record.sizes(False) == dict(record.defaults) != record.sizes(True)
+    assert isinstance(record.available(), str)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        record.name = "other"  # type: ignore[misc]
     if record.figures:
         pytest.importorskip("matplotlib")
         from asn import plots
@@ -152,3 +160,22 @@ def test_the_quick_report_has_the_records_section(record, quick_report):
             assert f"wrote {out / name}\n" in told
     else:
         assert "![" not in body
+
+
+def test_the_gantrys_sizes_reach_its_session(quick_report):
+    _, out, _, _, _ = quick_report
+    if named("gantry").available():
+        pytest.skip(named("gantry").available())
+    document = json.loads((out / "gantry.json").read_text())
+    assert [entry["settle"] for entry in document["gantry"]] == [0.1]
+    assert document["rnds"] == [45974] and document["session"]["learn_steps"] == [10, 20]
+    assert document["session"]["frozen_steps"] == 8
+
+
+def test_the_gantry_without_its_module_says_what_to_install(monkeypatch):
+    import sys
+
+    from asn.experiments import gantry
+
+    monkeypatch.setitem(sys.modules, "asn.plants.gantry", None)
+    assert gantry.available() == "MuJoCo is not installed (pip install 'asn[gantry]')"

@@ -115,11 +115,11 @@ def _missing_extra():
 def test_a_missing_extra_skips_its_section_saying_why_and_the_others_run():
     outcomes = run_sections(
         [_section("a", _missing_extra), _section("b", lambda: {"n": 2})],
-        clock=iter([0.0, 1.0, 1.0, 3.0]).__next__,
+        clock=iter([10.0, 11.0, 11.0, 13.0]).__next__,
     )
-    assert [(o.skipped, o.failed, o.table) for o in outcomes] == [
-        ("MuJoCo is not installed (pip install 'asn[gantry]')", "", ""),
-        ("", "", "b: 2\n"),
+    assert [(o.skipped, o.failed, o.table, o.seconds) for o in outcomes] == [
+        ("MuJoCo is not installed (pip install 'asn[gantry]')", "", "", 1.0),
+        ("", "", "b: 2\n", 2.0),
     ]
     text = page(outcomes, command_line="c", version="1", quick=False)
     assert "## a: the a\n\nNot run: MuJoCo is not installed (pip install 'asn[gantry]').\n" in text
