@@ -3,9 +3,9 @@
 Over :mod:`asn.experiments.report`: each experiment of "Beyond 1982" (the
 records of :data:`asn.experiments.registry.EXPERIMENTS`) runs through its
 library function (at its record's default sizes, or with --quick at its
-small ones, said in the page), and DIR gets
-report.md, each experiment's JSON and its PNG figures (matplotlib
-permitting), every file written atomically and its path printed. The
+small ones, said in the page), and DIR gets report.md, each experiment's
+JSON and its PNG figures (matplotlib permitting), every file written
+atomically and its path printed. The
 tables and figures are the ones `asn experiment NAME` prints and writes;
 this module only binds the sizes. A progress bar (experiments done) on a
 terminal, nothing elsewhere.
