@@ -45,6 +45,8 @@ def _double(rnds, *, by):
 def test_a_task_is_its_function_on_its_states():
     task = runners.Task(_double, (("by", 3),), np.array([1, 2]), steps=10)
     assert runners.run_task(task)["rnd"].tolist() == [3, 6]
+    with pytest.raises(AttributeError):  # frozen: a task is sent to workers as it was made
+        task.steps = 1  # type: ignore[misc]
 
 
 def test_a_census_task_tells_its_steps_as_it_goes():

@@ -5,6 +5,7 @@ import dataclasses
 import importlib
 import json
 import shlex
+from concurrent.futures import Executor, Future
 
 import pytest
 
@@ -179,3 +180,27 @@ def test_the_gantry_without_its_module_says_what_to_install(monkeypatch):
 
     monkeypatch.setitem(sys.modules, "asn.plants.gantry", None)
     assert gantry.available() == "MuJoCo is not installed (pip install 'asn[gantry]')"
+
+
+class _Inline(Executor):
+    """An executor that runs each task as it is submitted, counting them."""
+
+    def __init__(self):
+        self.submitted = 0
+
+    def submit(self, fn, /, *args, **kwargs):
+        self.submitted += 1
+        future = Future()
+        future.set_result(fn(*args, **kwargs))
+        return future
+
+
+def test_a_section_runs_on_the_reports_executor_where_its_run_takes_one(monkeypatch):
+    monkeypatch.setattr(arithmetic, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
+    monkeypatch.setattr(arithmetic, "CURVE_EVERY", 10)
+    executor = _Inline()
+    record = dataclasses.replace(arithmetic.EXPERIMENT, quick={"count": 2})
+    document = report.section(record, True, executor).run()
+    assert executor.submitted == 2 and document["states"] == 2  # a task per arithmetic
+    pole = dataclasses.replace(named("pole"), quick=TINY["pole"])
+    assert report.section(pole, True, executor).run()["runs"] == 1 and executor.submitted == 2

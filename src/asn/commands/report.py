@@ -14,13 +14,14 @@ terminal, nothing elsewhere.
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import shlex
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from asn.commands.experiments.common import figures_of, takes
+from asn.commands.experiments.common import figures_of
 from asn.commands.jobs import JobError, executor_for, reason
 from asn.commands.parser import Parser
 from asn.experiments import Experiment
@@ -148,7 +149,7 @@ def section(record: Experiment, quick: bool, executor=None) -> Section:
     """One experiment's section: its run with the sizes bound (and the
     cluster, where its run takes one), its table, its command line."""
     sizes = record.sizes(quick)
-    job = _job(executor) if takes(record.run, "executor") else {}
+    job = _job(executor) if _takes_executor(record.run) else {}
     return Section(
         record.name,
         record.title,
@@ -157,6 +158,12 @@ def section(record: Experiment, quick: bool, executor=None) -> Section:
         _command(record.name, sizes),
         skip=record.available(),
     )
+
+
+def _takes_executor(run) -> bool:
+    """Whether `run` takes executor= (by name, or among its **keywords)."""
+    parameters = inspect.signature(run).parameters.values()
+    return any(p.name == "executor" or p.kind is p.VAR_KEYWORD for p in parameters)
 
 
 def _job(executor) -> dict:
