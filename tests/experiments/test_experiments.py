@@ -257,10 +257,11 @@ def test_states_are_all_or_a_spread_sample():
 
 
 @pytest.mark.parametrize(
-    "chunk, sizes", [(None, [2048, 952]), (1000, [1000, 1000, 1000]), (1, [1] * 3000)]
+    "chunk, sizes", [(None, [3000]), (1000, [1000, 1000, 1000]), (1, [1] * 3000)]
 )
 def test_chunks(chunk, sizes):
     assert [len(c) for c in common.chunks(np.arange(3000), chunk)] == sizes
+    assert [len(c) for c in common.chunks(np.arange(5000))] == [4096, 904]  # the census's default
 
 
 def test_chunks_and_workers_refuse_less_than_one():
