@@ -934,7 +934,16 @@ def test_ase_with_ace_learns_to_balance_gymnasium_s_pole():
 @pytest.mark.parametrize(
     "call, error, message",
     [
-        (lambda: BoxesAgent("sarsa"), ValueError, "unknown learner 'sarsa'"),
+        (
+            lambda: BoxesAgent("sarsa"),
+            ValueError,
+            r"^unknown learner 'sarsa' \(one of ase-ace, ase, q, random\)$",
+        ),
+        (
+            lambda: cartpole_trials("sarsa", 0, 1),
+            ValueError,
+            r"^unknown learner 'sarsa' \(one of ase-ace, ase, q, random\)$",
+        ),
         (lambda: BoxesAgent().act(np.zeros(3)), ValueError, "4 values, not 3"),
         (lambda: BoxesAgent().act(np.array([3.0, 0, 0, 0])), ValueError, "past the failure"),
         (lambda: BoxesAgent().learn(np.zeros(4), False), RuntimeError, "needs an act"),

@@ -37,11 +37,9 @@ class BoxesAgent:
     """
 
     def __init__(self, learner: str = "ase-ace", *, seed: int | None = None):
-        if learner not in LEARNERS:
-            raise ValueError(f"unknown learner {learner!r}: one of {', '.join(LEARNERS)}")
+        self.agent = make_agent(learner, 1)  # refuses an unknown learner
         self.learner = learner
         self.rng = np.random.default_rng(seed)
-        self.agent = make_agent(learner, 1)
         self._block = np.empty((0, 2))
         self._t = 0
         self._last: tuple[np.ndarray, np.ndarray] | None = None
@@ -96,8 +94,6 @@ def cartpole_trials(
     >>> cartpole_trials("random", 0, 3, max_steps=50)
     [22, 10, 36]
     """
-    if learner not in LEARNERS:
-        raise ValueError(f"unknown learner {learner!r}: one of {', '.join(LEARNERS)}")
     return run_gym(learner, [seed], trials, max_steps=max_steps)[0].tolist()
 
 
