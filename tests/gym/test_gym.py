@@ -901,6 +901,15 @@ def test_boxes_of_a_cartpole_observation(state, expected):
     assert BoxesAgent("random", seed=0).box(np.array(state, np.float32)) == expected
 
 
+@pytest.mark.parametrize("learner", POLE_LEARNERS)
+def test_a_boxes_agent_is_its_learner_of_the_pole_agents_table(learner):
+    from asn.pole.agents import LEARNERS, make_agent
+
+    agent = BoxesAgent(learner, seed=0)
+    assert POLE_LEARNERS is LEARNERS and agent.learner == learner
+    assert type(agent.agent) is type(make_agent(learner, 1))
+
+
 def test_boxes_agent_reads_gymnasium_s_cartpole_state():
     env = gymnasium.make("CartPole-v1")
     observation, _ = env.reset(seed=5)
