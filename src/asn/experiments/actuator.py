@@ -19,13 +19,14 @@ import numpy as np
 
 from asn.census import APPENDIX_A
 from asn.core.config import ACTUATORS, Config
+from asn.experiments import Experiment
 from asn.experiments.common import (
     arithmetic_difference,
     arithmetics,
-    curve_figures,
+    curve_summary,
     figure_table,
     in_arithmetics,
-    session_figures,
+    session_summary,
     sessions,
     states,
     wrapped,
@@ -66,7 +67,7 @@ def run(count=None, *, arithmetic: str = ARITHMETIC, **job) -> dict:
     both = len(arithmetics(arithmetic)) > 1
     rows = [
         {"actuator": LABELS[c.actuator], "mode": c.actuator, "arithmetic": a}
-        | session_figures(result, SESSION)
+        | session_summary(result, SESSION)
         for (a, c), result in zip(pairs, results, strict=True)
     ]
     names = [f"{row['actuator']}, {row['arithmetic']}" if both else row["actuator"] for row in rows]
@@ -78,7 +79,7 @@ def run(count=None, *, arithmetic: str = ARITHMETIC, **job) -> dict:
         "rows": rows,
         "differences": _differences(results) if both else {},
         "control": control(SESSION),
-        "curves": curve_figures(names, results, CURVE_EVERY),
+        "curves": curve_summary(names, results, CURVE_EVERY),
     }
 
 
@@ -138,3 +139,17 @@ def differences_line(differences: dict) -> str:
     level = [name for name, d in differences.items() if not d["differ"]]
     told = f"fixed against float, frozen d: differ for {', '.join(apart) or 'none'}"
     return wrapped(told + (f"; no difference measured for {', '.join(level)}" if level else ""))
+
+
+COUNT = 16384  # a sample: all 65,536 take well over a minute on two cores
+
+EXPERIMENT = Experiment(
+    "actuator",
+    "the four actuator modes",
+    "the four actuator modes on Appendix A's task",
+    run,
+    format_table,
+    "actuator_figures",
+    defaults={"count": COUNT},
+    quick={"count": 32},
+)

@@ -15,12 +15,13 @@ from __future__ import annotations
 
 from asn.census import APPENDIX_A
 from asn.core.config import ARITHMETICS, Config
+from asn.experiments import Experiment
 from asn.experiments.common import (
     arithmetic_difference,
-    curve_figures,
+    curve_summary,
     figure_table,
     p_text,
-    session_figures,
+    session_summary,
     sessions,
     states,
     summary,
@@ -44,7 +45,7 @@ def run(count=None, *, arithmetic: str = "both", **job) -> dict:
     configs = [Config(arithmetic=a) for a in ARITHMETICS]
     fixed, floating = sessions(configs, rnds, session=SESSION, curve_every=CURVE_EVERY, **job)
     rows = [
-        {"arithmetic": a, **session_figures(r, SESSION)}
+        {"arithmetic": a, **session_summary(r, SESSION)}
         for a, r in zip(ARITHMETICS, (fixed, floating), strict=True)
     ]
     return {
@@ -53,7 +54,7 @@ def run(count=None, *, arithmetic: str = "both", **job) -> dict:
         "session": SESSION.as_dict(),
         "rows": rows,
         "paired": paired(fixed, floating),
-        "curves": curve_figures(ARITHMETICS, (fixed, floating), CURVE_EVERY),
+        "curves": curve_summary(ARITHMETICS, (fixed, floating), CURVE_EVERY),
     }
 
 
@@ -93,3 +94,17 @@ def format_table(document: dict, wide: bool = False) -> str:
     if "learned_sign_test_p" in p:
         told += f" (paired sign test {p_text(p['learned_sign_test_p'])})"
     return table + wrapped(told)
+
+
+COUNT = 16384  # a sample: all 65,536 take well over a minute on two cores
+
+EXPERIMENT = Experiment(
+    "arithmetic",
+    "16-bit cells against float64",
+    "16-bit fixed point against float64",
+    run,
+    format_table,
+    "arithmetic_figures",
+    defaults={"count": COUNT},
+    quick={"count": 64},
+)
