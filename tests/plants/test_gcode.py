@@ -63,7 +63,7 @@ def test_the_session_on_a_printer_is_the_simulation(firmware):
         assert sim.motion.target() == pytest.approx([100 + 0.5 * jx, 100 + 0.5 * jy, 50 + 0.5 * jz])
 
 
-def test_only_feed_limited_relative_g1_moves_are_sent(firmware):
+def test_only_feed_limited_absolute_g1_moves_are_sent(firmware):
     name, sim = firmware
     with _connect(name, sim, feed=900) as arm:
         m = Machine(plant=arm)
@@ -74,10 +74,10 @@ def test_only_feed_limited_relative_g1_moves_are_sent(firmware):
     assert len(moves) >= 25
     assert all(re.fullmatch(r"G1( [XYZ]-?\d+(\.\d+)?)+ F900", line) for line in moves), moves
     first_move = sim.received.index(moves[0])
-    relative = [k for k, line in enumerate(sim.received) if "G91" in line]
-    assert relative and relative[0] < first_move
-    assert not any(line.startswith("G0") or "G90" in line for line in sim.received)
-    assert sim.moves_sent()[0] == "G1 X5 Y5 Z5 F900"  # MOVE-TO 10 10 10 from 0 0 0
+    absolute = [k for k, line in enumerate(sim.received) if "G90" in line]
+    assert absolute and absolute[0] < first_move
+    assert not any(line.startswith("G0") or "G91" in line for line in sim.received)
+    assert sim.moves_sent()[0] == "G1 X105 Y105 Z55 F900"  # MOVE-TO 10 10 10 from 0 0 0
 
 
 def test_the_distance_encoder_reads_the_reported_position(firmware):
@@ -256,7 +256,7 @@ def test_the_feed_cap_itself_is_allowed(firmware):
     name, sim = firmware
     with _connect(name, sim, feed=FEED_CAP) as arm:
         arm.move_to(1, 0, 0)
-    assert sim.moves_sent() == ["G1 X0.5 F3000"]
+    assert sim.moves_sent() == ["G1 X100.5 Y100 Z50 F3000"]
 
 
 def test_the_url_form():
@@ -269,7 +269,7 @@ def test_the_url_form():
         with connect(url) as arm:
             arm.move_to(2, -2, 0)
             assert arm.sense() == (2, -2, 0)
-        assert sim.moves_sent() == ["G1 X1 Y-1 F700"]
+        assert sim.moves_sent() == ["G1 X101 Y99 Z50 F700"]
     finally:
         sim.close()
 
@@ -349,7 +349,7 @@ def test_a_move_of_a_thousandth_of_a_millimetre():
             quiet=0.02,
         ) as arm:
             arm.move_to(1, 0, -1)
-            assert sim.moves_sent() == ["G1 X0.001 Z-0.001 F600"]
+            assert sim.moves_sent() == ["G1 X100.001 Y100 Z49.999 F600"]
             assert arm.sense() == (1, 0, -1)
     finally:
         sim.close()
@@ -394,7 +394,7 @@ def test_marlin_errors_are_one_line():
         with pytest.raises(
             PlantError,
             match="firmware said 'Error:Printer halted. "
-            r"kill\(\) called!' to G1 X0.5 F600; sent M410 quick stop",
+            r"kill\(\) called!' to G1 X100.5 Y100 Z50 F600; sent M410 quick stop",
         ):
             arm.move_to(1, 0, 0)
         assert _eventually(lambda: sim.quick_stops == 1)
@@ -423,7 +423,7 @@ def test_marlin_garbage_for_a_position_is_a_fault_that_stops():
         arm = connect("gcode:" + sim.url, quiet=0.02, mm=0.5, box=BOX, timeout=1)
         sim.faults["M114"] = "X:?? Y:?? garbage\nok"
         with pytest.raises(
-            PlantError, match="M114 gave no X: Y: Z: position; sent M410 quick stop"
+            PlantError, match="unreadable position report 'X:\?\? Y:\?\? garbage'; sent M410 quick stop"
         ):
             arm.sense()
         assert _eventually(lambda: sim.quick_stops == 1)
@@ -502,7 +502,7 @@ def test_grbl_error_replies_are_faults():
     try:
         arm = connect("gcode:" + sim.url, quiet=0.02, firmware="grbl", mm=0.5, box=BOX, timeout=1)
         sim.faults["G1"] = "error:20"
-        with pytest.raises(PlantError, match="firmware said 'error:20' to G1 X0.5 F600"):
+        with pytest.raises(PlantError, match="firmware said 'error:20' to G1 X100.5 Y100 Z50 F600"):
             arm.move_to(1, 0, 0)
         arm.close()
     finally:

@@ -22,18 +22,18 @@ TIMEOUT, MOVE_TIMEOUT = 0.3, 0.5
 FAULTS = [
     # firmware, the word whose reply is spoiled, the fault, the error said
     ("marlin", "M114", "lose", "no ok to M114 within 0.3 s"),
-    ("marlin", "M114", "garble", "M114 gave no X: Y: Z: position"),
+    ("marlin", "M114", "garble", "unreadable position report"),
     ("marlin", "M114", "late:1", "no ok to M114 within 0.3 s"),
     ("marlin", "M114", "X:500.00 Y:100.00 Z:50.00 E:0\nok", "reports X500 Y100 Z50, outside"),
-    ("marlin", "G1", "lose", "no ok to G1 X30 F600 within 0.3 s"),
-    ("marlin", "G1", "late:1", "no ok to G1 X30 F600 within 0.3 s"),
+    ("marlin", "G1", "lose", "no ok to G1 X190 Y100 Z50 F600 within 0.3 s"),
+    ("marlin", "G1", "late:1", "no ok to G1 X190 Y100 Z50 F600 within 0.3 s"),
     ("marlin", "M400", "lose", "no ok to M400 within 0.5 s"),
     ("marlin", "M400", "late:1", "no ok to M400 within 0.5 s"),
     ("marlin", "M400", "busy", "no ok to M400 within 0.5 s"),
     ("grbl", "?", "lose", "no a ? status report within 0.3 s"),
     ("grbl", "?", "garble", "unreadable status report"),
-    ("grbl", "G1", "lose", "no ok to G1 X30 F600 within 0.3 s"),
-    ("grbl", "G1", "late:1", "no ok to G1 X30 F600 within 0.3 s"),
+    ("grbl", "G1", "lose", "no ok to G1 X190 Y100 Z50 F600 within 0.3 s"),
+    ("grbl", "G1", "late:1", "no ok to G1 X190 Y100 Z50 F600 within 0.3 s"),
     ("grbl", "G4", "lose", "no ok to G4 P0 within 0.5 s"),
     ("grbl", "G4", "late:1", "no ok to G4 P0 within 0.5 s"),
 ]
@@ -60,7 +60,7 @@ def test_a_spoiled_reply_stops_the_driver_and_a_retry_stays_in_the_box(firmware,
         sim.faults[word] = fault
         started = time.monotonic()
         with pytest.raises(PlantError) as caught:
-            arm.move_to(90, 0, 0)  # G1 X30: X190, and then the reply is spoiled
+            arm.move_to(90, 0, 0)  # G1 X190, and then the reply is spoiled
         assert time.monotonic() - started < MOVE_TIMEOUT + TIMEOUT + 0.6
         assert said in str(caught.value) and str(caught.value).endswith(STOPS[firmware])
         moves = len(sim.moves_sent())
@@ -100,7 +100,7 @@ def test_the_move_deadline_covers_the_g1_and_the_wait():
         arm = connect("gcode:" + sim.url, box=BOX, timeout=5, move_timeout=0.4, quiet=0.02)
         sim.faults["G1"] = "late:1"  # the G1's ok would come within timeout, not within the move's
         started = time.monotonic()
-        with pytest.raises(PlantError, match="no ok to G1 X10 F600 within 0.4 s"):
+        with pytest.raises(PlantError, match="no ok to G1 X110 Y100 Z50 F600 within 0.4 s"):
             arm.move_to(10, 0, 0)
         assert time.monotonic() - started < 0.95  # not the 1 s the ok took
         arm.close()

@@ -37,8 +37,8 @@ def test_a_stock_marlin_says_unknown_to_g21_and_the_driver_carries_on():
         with _connect(sim) as arm:
             arm.move_to(4, -4, 0)
             assert arm.sense() == (4, -4, 0)
-        assert "G21" in sim.received and "G91" in sim.received
-        assert sim.moves_sent() == ["G1 X1 Y-1 F3000"]
+        assert "G21" in sim.received and "G90" in sim.received
+        assert sim.moves_sent() == ["G1 X101 Y99 Z50 F3000"]
     finally:
         sim.close()
 
@@ -46,7 +46,7 @@ def test_a_stock_marlin_says_unknown_to_g21_and_the_driver_carries_on():
 @pytest.mark.parametrize(
     "missing, message",
     [
-        ("G91", "does not know G91 (relative moves), which the driver needs"),
+        ("G90", "does not know G90 (absolute moves), which the driver needs"),
         ("M400", "does not know M400 (waiting for a move to finish), which the driver needs"),
         ("M114", "does not know M114 (the position report), which the driver needs"),
     ],
@@ -96,6 +96,6 @@ def test_a_marlin_with_inch_mode_is_set_to_millimetres():
     try:
         with _connect(sim) as arm:
             assert arm.sense() == (0, 0, 0)
-        assert sim.received[1:4] == ["G21", "G91", "M400"]  # after the first M114
+        assert sim.received[1:4] == ["G21", "G90", "M400"]  # after the first M114
     finally:
         sim.close()

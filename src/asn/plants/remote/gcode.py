@@ -9,25 +9,28 @@ as the simulated arm's) computed from the reported position and the goal.
 
 Safety: every move's target is checked against `box` (millimetres, in
 the coordinates the firmware reports) before anything is sent, and a
-move out of it is refused; every move carries a feed rate no faster than
+move out of it is refused; moves are absolute (G90), each G1 naming all
+three axes' targets, so no position report, right or wrong, can carry
+the carriage past the box; every move carries a feed rate no faster than
 `feed`, itself capped at FEED_CAP; only G1 is sent (never G0's rapid
 rate). A move has one deadline, `move_timeout`, fixed as it starts.
 Ctrl-C while the driver waits, and any fault in a move or a position
 report (an error, no reply in time, a reply that cannot be read, a
-position outside the box), sends the firmware's stop (Marlin M410; GRBL
+position outside the box, a position after a move more than `tolerance`
+mm from the one commanded), sends the firmware's stop (Marlin M410; GRBL
 `!` then Ctrl-X), after which the driver refuses every word until it is
 connected afresh: a late reply is never read as a later command's.
 
 Marlin: `M114` until an `ok` (the board may be booting), `G21` (only
 with INCH_MODE_SUPPORT; a stock build's `Unknown command` is harmless,
-its units being millimetres), `G91` relative moves, `M400` to wait for
+its units being millimetres), `G90` absolute moves, `M400` to wait for
 the planner to empty (probed at connect), `G1 ... F`, `M114` for the
 position (`X:.. Y:.. Z:.. E:..`). Replies `ok`; `echo:busy: processing`
 while busy; `Error:...` and, after connecting, `echo:Unknown command`
 are faults. A build without a command the driver needs is refused at
 connect in one line naming it (MARLIN_CODES).
 GRBL: a soft reset (Ctrl-X) on connect and its `Grbl X.Xx` greeting,
-`G21 G91`, `G1 ... F`, `G4 P0` to wait, the `?` status report
+`G21 G90`, `G1 ... F`, `G4 P0` to wait, the `?` status report
 (`<Idle|MPos:x,y,z|...>`, or 0.9's `<Idle,MPos:x,y,z,...>`). Replies
 `ok`/`error:N`; `ALARM:N` and the Alarm state are faults (the driver never
 unlocks: home or `$X` the machine yourself).
@@ -56,6 +59,15 @@ TIMEOUT = 5.0
 """Seconds to wait for an `ok` (or a status report) to a quick command."""
 MOVE_TIMEOUT = 60.0
 """Seconds a move may take before the driver stops the machine and gives up."""
+TOLERANCE = 0.01
+"""mm: how far a position reported after a move may be from the one
+commanded (Marlin reports two decimals; GRBL its steps, within half a step
+on a machine of 50 or more steps per mm)."""
+MAX_SECONDS = 86400.0
+"""The longest `timeout`, `move_timeout` or `quiet` (a day): more is a typo."""
+MAX_MM = 1000.0
+"""The largest joint unit, `mm`, in millimetres."""
+MAX_BAUD = 10_000_000
 GCODE_LINE = 256
 """The longest line a firmware may send (Marlin's banner lines are long)."""
 QUIET = 0.2
@@ -78,13 +90,28 @@ MARLIN_CODES = {
     # code: (what the driver uses it for, the Marlin option it needs, needed)
     "M114": ("the position report", "", True),
     "G21": ("millimetre units", "INCH_MODE_SUPPORT", False),
-    "G91": ("relative moves", "", True),
+    "G90": ("absolute moves", "", True),
     "M400": ("waiting for a move to finish", "", True),
 }
 """What the driver sends Marlin at connect (Marlin's gcode.h: G20/G21
 "Requires INCH_MODE_SUPPORT"; M114, G90/G91, M400 and M410 have no
 option). An optional code a build lacks is tolerated; a needed one is
 refused in one line naming it and the option that enables it."""
+
+
+NUMBER = r"-?\d{1,6}(?:\.\d{1,4})?"
+"""A number in a position report: digits, at most one point, no exponent."""
+
+
+def _numbers(url: str, values: Sequence[str], line: str) -> tuple[float, ...]:
+    """A report's numbers as floats; one that does not parse is a PlantError."""
+    try:
+        numbers = tuple(float(v) for v in values)
+    except ValueError:
+        numbers = (math.nan,)
+    if not all(math.isfinite(n) for n in numbers):
+        raise PlantError(f"{url}: unreadable position report {line[:40]!r}")
+    return numbers
 
 
 class Firmware:
@@ -104,10 +131,10 @@ class Firmware:
 
     def stop(self) -> None: ...
 
-    def move(self, delta: Sequence[float], feed: float) -> None:
-        """One G1 and the wait for it, both within the move's one deadline."""
+    def move(self, target: Sequence[float], feed: float) -> None:
+        """One absolute G1 and the wait for it, both within the move's one deadline."""
         deadline = time.monotonic() + self.io.move_timeout
-        words = " ".join(f"{a}{_mm(d)}" for a, d in zip(AXES, delta, strict=False) if d)
+        words = " ".join(f"{a}{_mm(t)}" for a, t in zip(AXES, target, strict=False))
         self.io.command(f"G1 {words} F{_mm(feed)}", deadline=deadline)
         self.io.command(self.wait_command, timeout=self.io.move_timeout, deadline=deadline)
 
@@ -116,12 +143,12 @@ class Marlin(Firmware):
     name = "marlin"
     stop_text = "M410 quick stop"
     wait_command = "M400"
-    _POSITION = re.compile(r"X:(-?[\d.]+) Y:(-?[\d.]+) Z:(-?[\d.]+)")
+    _POSITION = re.compile(rf"X:({NUMBER}) Y:({NUMBER}) Z:({NUMBER})(?: |$)")
 
     def start(self) -> None:
         self.io.settle()
         self._probe("M114", lambda: self.io.sync("M114"))
-        for code in ("G21", "G91", "M400"):
+        for code in ("G21", "G90", "M400"):
             self._probe(code, lambda code=code: self.io.command(code))
 
     def _probe(self, code: str, send) -> None:
@@ -140,9 +167,11 @@ class Marlin(Firmware):
 
     def position(self) -> tuple[float, ...]:
         for line in self.io.command("M114"):
-            found = self._POSITION.match(line)
-            if found:
-                return tuple(float(v) for v in found.groups())
+            if line.startswith("X:"):
+                found = self._POSITION.match(line)
+                if not found:
+                    raise PlantError(f"{self.io.url}: unreadable position report {line[:40]!r}")
+                return _numbers(self.io.url, found.groups(), line)
         raise PlantError(f"{self.io.url}: M114 gave no X: Y: Z: position")
 
     def stop(self) -> None:
@@ -154,8 +183,7 @@ class Grbl(Firmware):
     stop_text = "! feed hold and Ctrl-X reset"
     wait_command = "G4 P0"
     _STATUS = re.compile(
-        r"<([A-Za-z]+)(?::\d)?[|,](?:MPos|WPos):"
-        r"(-?[\d.]+),(-?[\d.]+),(-?[\d.]+)"
+        rf"<([A-Za-z]+)(?::\d)?[|,](?:MPos|WPos):({NUMBER}),({NUMBER}),({NUMBER})[|,>]"
     )
 
     def start(self) -> None:
@@ -169,7 +197,7 @@ class Grbl(Firmware):
                 f"{self.io.url}: GRBL is in the Alarm state: home ($H) "
                 "or unlock ($X) the machine yourself, then connect again"
             )
-        self.io.command("G21 G91")
+        self.io.command("G21 G90")
 
     def status(self) -> tuple[str, tuple[float, ...]]:
         self.io.send(b"?")
@@ -178,7 +206,7 @@ class Grbl(Firmware):
         if not found:
             raise PlantError(f"{self.io.url}: unreadable status report {line[:40]!r}")
         state, *values = found.groups()
-        return state, tuple(float(v) for v in values)
+        return state, _numbers(self.io.url, values, line)
 
     def position(self) -> tuple[float, ...]:
         state, position = self.status()
@@ -348,11 +376,13 @@ class GcodePlant:
         timeout: float = TIMEOUT,
         move_timeout: float = MOVE_TIMEOUT,
         quiet: float = QUIET,
+        tolerance: float = TOLERANCE,
         stepsize: int = 1,
         goal: Sequence[int] = (0, 0, 0),
     ):
         self.url = url
-        self.mm = _positive(url, "mm", mm)
+        self.mm = _positive(url, "mm", mm, MAX_MM)
+        self.tolerance = _positive(url, "tolerance", tolerance, 1.0)
         self.box = _box(url, box)
         self.feed = _feed(url, feed)
         self.origin = _origin(url, origin, self.box)
@@ -362,14 +392,14 @@ class GcodePlant:
         self.io = GcodeIO(
             link,
             url,
-            _positive(url, "timeout", timeout),
-            _positive(url, "move_timeout", move_timeout),
-            _positive(url, "quiet", quiet),
+            _positive(url, "timeout", timeout, MAX_SECONDS),
+            _positive(url, "move_timeout", move_timeout, MAX_SECONDS),
+            _positive(url, "quiet", quiet, MAX_SECONDS),
         )
         self.io.firmware = firmware
         self.firmware = FIRMWARES[firmware](self.io)
         self.goal = tuple(cell(int(g)) for g in goal)
-        self._stepsize = cell(int(stepsize))
+        self._stepsize = _stepsize(url, stepsize)
         self.stopped = False
         self._why = ""
         with self._guard():
@@ -438,13 +468,14 @@ class GcodePlant:
                 f"{self.url}: {word} to {_where(target)} leaves the box "
                 f"{_box_text(self.box)}; not sent"
             )
-        delta = [round(t - h, 3) for t, h in zip(target, self._here, strict=False)]
-        if not any(delta):
+        if not any(round(t - h, 3) for t, h in zip(target, self._here, strict=False)):
             return
+        target = [round(t, 3) for t in target]
         with self._guard():
             try:
-                self.firmware.move(delta, self.feed)
+                self.firmware.move(target, self.feed)
                 self._here = self._report()
+                self._check_reached(target)
             except PlantError as e:
                 raise self._fault(e) from None
 
@@ -473,6 +504,14 @@ class GcodePlant:
                 f"{_box_text(self.box)}"
             )
         return here
+
+    def _check_reached(self, target: Sequence[float]) -> None:
+        """The position reported after a move is the one commanded, within `tolerance`."""
+        if any(abs(h - t) > self.tolerance for h, t in zip(self._here, target, strict=False)):
+            raise PlantError(
+                f"{self.url}: the firmware reports {_where(self._here)} after a move "
+                f"to {_where(target)}, more than {_mm(self.tolerance)} mm off"
+            )
 
     def _joints(self, point: Sequence[float]) -> Joints:
         return tuple(
@@ -523,14 +562,29 @@ def _mm(value: float) -> str:
     return "0" if text in ("", "-0") else text
 
 
-def _positive(url: str, name: str, value: Any) -> float:
+def _positive(url: str, name: str, value: Any, most: float = math.inf) -> float:
+    """`value` as a number above 0 and at most `most`; else one line naming `name`."""
     try:
         number = float(value)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise PlantError(f"{url}: {name} must be a number, not {value!r}") from None
     if not (math.isfinite(number) and number > 0):
         raise PlantError(f"{url}: {name} must be positive, not {value!r}")
+    if number > most:
+        raise PlantError(f"{url}: {name} must be at most {most:g}, not {value!r}")
     return number
+
+
+def _whole(url: str, name: str, value: Any, most: int) -> int:
+    """`value` as a whole number 1..most (`9600`, `"9600"`, `9600.0`)."""
+    number = _positive(url, name, value, most)
+    if number != int(number):
+        raise PlantError(f"{url}: {name} must be a whole number, not {value!r}")
+    return int(number)
+
+
+def _stepsize(url: str, value: Any) -> int:
+    return _whole(url, "stepsize", value, 32767)
 
 
 def _feed(url: str, value: Any) -> float:
@@ -598,6 +652,7 @@ OPTIONS = (
     "timeout",
     "move_timeout",
     "quiet",
+    "tolerance",
     "stepsize",
 )
 
@@ -611,10 +666,8 @@ def connect_gcode(url: str, **options: Any) -> GcodePlant:
     unknown = set(settings) - set(OPTIONS)
     if unknown:
         raise PlantError(f"{url}: unknown option {sorted(unknown)[0]}")
-    baud = int(_positive(url, "baud", settings.pop("baud", 115200)))
-    timeout = _positive(url, "timeout", settings.get("timeout", TIMEOUT))
-    if "stepsize" in settings:
-        settings["stepsize"] = int(_positive(url, "stepsize", settings["stepsize"]))
+    baud = _whole(url, "baud", settings.pop("baud", 115200), MAX_BAUD)
+    timeout = _positive(url, "timeout", settings.get("timeout", TIMEOUT), MAX_SECONDS)
     try:
         link = SerialLink.open(port, baud, timeout)
     except LinkError as e:
