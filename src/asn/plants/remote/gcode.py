@@ -463,6 +463,7 @@ class GcodePlant:
     # -- moving safely ---------------------------------------------------------
     def _move(self, target: Sequence[float], word: str) -> None:
         self._refuse_if_stopped()
+        target = [round(t, 3) for t in target]  # as sent: three decimals
         if not self._inside(target):
             raise PlantError(
                 f"{self.url}: {word} to {_where(target)} leaves the box "
@@ -470,7 +471,6 @@ class GcodePlant:
             )
         if not any(round(t - h, 3) for t, h in zip(target, self._here, strict=False)):
             return
-        target = [round(t, 3) for t in target]
         with self._guard():
             try:
                 self.firmware.move(target, self.feed)
