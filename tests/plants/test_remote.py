@@ -195,7 +195,7 @@ def test_the_server_stops_cleanly_with_a_controller_attached():
         arm.sense()
     with pytest.raises(PlantError, match="cannot connect"):
         arm.sense()  # the reconnect finds nobody
-    assert not s._acceptor.is_alive() and not s._handler.is_alive()
+    assert not s._acceptor.is_alive() and not any(t.is_alive() for t in s._threads)
 
 
 BAD_URLS = [

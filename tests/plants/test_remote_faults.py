@@ -400,19 +400,23 @@ def test_soak_many_controllers_leave_the_server_serving_and_clean():
         time.sleep(0.05)
     assert threading.active_count() == threads_before
     assert _open_fds() <= fds_before
-    assert server.served + server.refused >= 61 and server.refused > 0
+    assert server.served == 3 * 20 * 2 // 5 + 1  # the polite and rude ones, then `driven`
+    assert server.refused > 0
 
 
 def test_a_silent_controller_is_let_go_after_the_idle_timeout():
     with PlantServer(CartesianManipulator(), idle_timeout=0.3) as server:
         holder = socket.create_connection((server.host, server.port))
-        assert holder.recv(100) == b"ASN-PLANT 2 JOINTS 3\n"
+        reader = holder.makefile("rb")
+        assert reader.readline() == b"ASN-PLANT 2 JOINTS 3\n"
+        holder.sendall(b"HELLO 2\n")
+        assert reader.readline() == b"ASN-PLANT 2 JOINTS 3\n"
         with pytest.raises(PlantError, match="busy"):
             connect(server.url)
         time.sleep(0.6)
         with connect(server.url) as arm:
             assert arm.sense() == (0, 0, 0)
-        assert holder.recv(100) == b""
+        assert reader.read() == b""
         holder.close()
 
 

@@ -38,11 +38,20 @@ def test_a_server_refuses_a_malformed_token(token):
         PlantServer(CartesianManipulator(), token=token)
 
 
-@pytest.mark.parametrize("options", [{}, {"token": "wrong"}, {"token": "s3cre"}])
+@pytest.mark.parametrize("options", [{"token": "wrong"}, {"token": "s3cre"}])
 def test_without_the_right_token_the_connection_is_refused(guarded, options):
     with pytest.raises(PlantError) as caught:
         connect(guarded.url, **options)
     assert str(caught.value) == f"{guarded.url}: plant refused the connection: token refused"
+
+
+def test_a_controller_with_no_token_is_told_one_is_required_and_how_to_give_it(guarded):
+    with pytest.raises(PlantError) as caught:
+        connect(guarded.url)
+    assert str(caught.value) == (
+        f"{guarded.url}: plant refused the connection: it requires a token: "
+        "add ?token_file=FILE to the URL, or set ASN_PLANT_TOKEN"
+    )
 
 
 def test_the_token_by_keyword_by_file_and_from_the_environment(guarded, tmp_path, monkeypatch):
@@ -126,7 +135,7 @@ def _raw(server, *lines, hello=True):
         (False, [b"GET / HTTP/1.1\r\n"], "dropped (not the protocol)"),
         (False, [b"HELLO " + b"2" * 200 + b"\n"], "dropped (not the protocol)"),
         (True, [b"SENSE\n", b"Host: x\n"], "dropped (not the protocol)"),
-        (False, [b"HELLO 2 TOKEN wrong\n"], "dropped (token refused)"),
+        (False, [b"HELLO 2 TOKEN wrong\n"], "dropped (token refused; its address held off 1 s)"),
     ],
 )
 def test_the_log_says_why_each_controller_went(hello, lines, why):
@@ -143,7 +152,9 @@ def test_the_log_says_why_each_controller_went(hello, lines, why):
 @pytest.mark.parametrize("hello", [False, True])
 def test_the_log_says_when_a_silent_controller_is_let_go(hello):
     said = []
-    with PlantServer(CartesianManipulator(), idle_timeout=0.2, log=said.append) as server:
+    with PlantServer(
+        CartesianManipulator(), idle_timeout=0.2, hello_timeout=0.2, log=said.append
+    ) as server:
         with socket.create_connection((server.host, server.port), timeout=5) as sock:
             reader = sock.makefile("rb")
             reader.readline()
@@ -154,7 +165,7 @@ def test_the_log_says_when_a_silent_controller_is_let_go(hello):
         deadline = time.monotonic() + 5
         while len(said) < 2 and time.monotonic() < deadline:
             time.sleep(0.01)
-    assert said[1].endswith(" let go (idle)")
+    assert said[1].endswith(" let go (idle)" if hello else " let go (no HELLO within 0.2 s)")
 
 
 class _Socket:

@@ -33,6 +33,7 @@ from asn.plants.remote.protocol import (
     parse_greeting,
     parse_reply,
 )
+from asn.plants.remote.tokens import TOKEN_ENV
 
 TIMEOUT = 5.0
 """Seconds the driver waits for a reply before it gives up (option `timeout`)."""
@@ -162,6 +163,11 @@ class RemotePlant:
             link.close()
             if str(e) == BUSY and self._link_was_ours:
                 raise _Busy(str(e)) from None
+            if str(e).startswith("token required"):
+                raise PlantError(
+                    f"{self.url}: plant refused the connection: it requires a token: "
+                    f"add ?token_file=FILE to the URL, or set {TOKEN_ENV}"
+                ) from None
             raise PlantError(f"{self.url}: plant refused the connection: {e}") from None
         except (LinkError, ProtocolError) as e:
             link.close()
