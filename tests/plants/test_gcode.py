@@ -235,6 +235,21 @@ BAD_OPTIONS = [
     (dict(firmware="klipper"), "firmware must be marlin or grbl"),
     (dict(origin=(0, 0, 0)), "origin must be X,Y,Z inside the box"),
     (dict(speed=3), "unknown option speed"),
+    (dict(timeout=float("inf")), "timeout must be positive, not inf"),
+    (dict(timeout="1e300"), "timeout must be at most 86400, not '1e300'"),
+    (dict(move_timeout=1e300), "move_timeout must be at most 86400"),
+    (dict(quiet=86400.5), "quiet must be at most 86400"),
+    (dict(mm=1e300), "mm must be at most 1000"),
+    (dict(tolerance=float("inf")), "tolerance must be positive"),
+    (dict(tolerance=1.5), "tolerance must be at most 1"),
+    (dict(tolerance=0), "tolerance must be positive"),
+    (dict(stepsize=1e300), "stepsize must be at most 32767"),
+    (dict(stepsize=32768), "stepsize must be at most 32767"),
+    (dict(stepsize="1.5"), "stepsize must be a whole number, not '1.5'"),
+    (dict(stepsize=0), "stepsize must be positive"),
+    (dict(baud="inf"), "baud must be positive, not 'inf'"),
+    (dict(baud=10_000_001), "baud must be at most 1e+07"),
+    (dict(baud=9600.5), "baud must be a whole number"),
 ]
 
 

@@ -208,6 +208,16 @@ BAD_URLS = [
     ("tcp://127.0.0.1:7000?speed=3", "unknown option speed"),
     ("tcp://127.0.0.1:7000?timeout=0", "timeout must be positive"),
     ("tcp://127.0.0.1:7000?timeout=soon", "timeout must be a number"),
+    ("tcp://127.0.0.1:0", "expected tcp://HOST:PORT"),
+    ("tcp://127.0.0.1:7000?timeout=inf", "timeout must be at most 86400, not 'inf'"),
+    ("tcp://127.0.0.1:7000?timeout=1e300", "timeout must be at most 86400, not '1e300'"),
+    ("tcp://127.0.0.1:7000?timeout=86401", "timeout must be at most 86400"),
+    ("tcp://127.0.0.1:7000?timeout=nan", "timeout must be positive, not 'nan'"),
+    ("tcp://127.0.0.1:7000?timeout=-1", "timeout must be positive"),
+    ("serial:loop://?baud=inf", "baud must be at most 1e+07, not 'inf'"),
+    ("serial:loop://?baud=1e300", "baud must be at most 1e+07"),
+    ("serial:loop://?baud=9600.5", "baud must be a whole number, not '9600.5'"),
+    ("serial:loop://?baud=0", "baud must be positive"),
 ]
 
 

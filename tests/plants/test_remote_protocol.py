@@ -26,7 +26,7 @@ GOOD_REQUESTS = [
     ("SENSE\r\n", Request("SENSE", ())),
     ("EVAL", Request("EVAL", ())),
     ("ACT -1 0 1", Request("ACT", (-1, 0, 1))),
-    ("ACT  -1\t0   1 ", Request("ACT", (-1, 0, 1))),
+    ("ACT  -1 0   1 ", Request("ACT", (-1, 0, 1))),
     ("MOVE-TO 10 10 10", Request("MOVE-TO", (10, 10, 10))),
     ("MOVE-TO -32768 32767 0", Request("MOVE-TO", (-32768, 32767, 0))),
     ("MOVE-TO 007 -00 0", Request("MOVE-TO", (7, 0, 0))),
@@ -73,6 +73,8 @@ BAD_REQUESTS = [
     (b"SENSE\xff\n", "not printable ASCII"),
     (b"SENSE\x7f", "not printable ASCII"),  # DEL: one past "~"
     (b"SENSE\x1f", "not printable ASCII"),  # one below the space
+    ("ACT -1\t0 1", "not printable ASCII"),  # fields are separated by spaces only
+    ("SENSE\t", "not printable ASCII"),
     ("ACT ~ 0 0", "not a number: ~"),  # "~" is printable
     ("ACT } 0 0", "not a number: }"),
     ("SENSE\nEVAL", "more than one line"),
@@ -131,6 +133,8 @@ BAD_HELLOS = [
     ("HELLO 1", "protocol version 1, not 2"),
     ("HELLO 1 TOKEN s3cret", "protocol version 1, not 2"),
     ("HELLO 2 TOKEN " + "t" * 65, "a token is 1 to 64 printable characters"),
+    ("HELLO\t2", "not printable ASCII"),
+    ("HELLO 2 TOKEN\ts3cret", "not printable ASCII"),
 ]
 
 

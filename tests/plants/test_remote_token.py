@@ -5,6 +5,7 @@ it from `token=`, `token_file=` (also as a URL key) or ASN_PLANT_TOKEN,
 sends it in every HELLO (a reconnect's too), and a refusal is one line.
 """
 
+import os
 import socket
 import time
 
@@ -13,6 +14,7 @@ import pytest
 from asn import CartesianManipulator
 from asn.core.plant import PlantError
 from asn.plants.remote import PlantServer, connect
+from asn.plants.remote.tokens import find_token, read_token
 
 
 @pytest.fixture
@@ -194,6 +196,59 @@ def test_a_peer_is_named_by_its_address(peer, text):
 
 def test_a_token_file_gives_its_first_line(guarded, tmp_path):
     path = tmp_path / "token"
-    path.write_text("\n  s3cret\nthe second line is a comment\n")
+    path.write_text("  s3cret \nthe second line is a comment\n")
     with connect(guarded.url, token_file=str(path)) as arm:
         assert arm.sense() == (0, 0, 0)
+
+
+def test_a_blank_first_line_is_refused_not_skipped(tmp_path):
+    path = tmp_path / "token"
+    path.write_text("\n  s3cret\n")
+    with pytest.raises(PlantError) as caught:
+        read_token(str(path))
+    assert str(caught.value) == f"the token file {path}: its first line is blank"
+
+
+@pytest.mark.parametrize("text", ["", "\n", "  \n\n"])
+def test_an_empty_token_file_is_refused(tmp_path, text):
+    path = tmp_path / "token"
+    path.write_text(text)
+    with pytest.raises(PlantError, match="a token is 1 to 64 printable characters"):
+        read_token(str(path))
+
+
+def test_a_fifo_for_a_token_file_is_refused_not_waited_on(tmp_path):
+    path = tmp_path / "fifo"
+    os.mkfifo(path)
+    with pytest.raises(PlantError) as caught:
+        read_token(str(path))  # no writer: an open() would wait for ever
+    assert str(caught.value) == f"the token file {path} is not a regular file"
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="no /dev/zero")
+def test_a_device_for_a_token_file_is_refused():
+    with pytest.raises(PlantError, match="the token file /dev/zero is not a regular file"):
+        read_token("/dev/zero")
+
+
+def test_a_huge_token_file_is_read_only_as_far_as_its_first_line(tmp_path):
+    path = tmp_path / "token"
+    with open(path, "wb") as f:
+        f.write(b"s3cret\n")
+        f.truncate(2**40)  # sparse: a terabyte of zeros after the token, read whole no more
+    assert read_token(str(path)) == "s3cret"
+
+
+def test_the_environments_token_is_checked_too(monkeypatch):
+    monkeypatch.setenv("ASN_PLANT_TOKEN", "two words")
+    with pytest.raises(PlantError, match="ASN_PLANT_TOKEN: a token is 1 to 64 printable"):
+        find_token()
+    monkeypatch.setenv("ASN_PLANT_TOKEN", "  ")
+    assert find_token() is None
+
+
+def test_an_empty_token_given_is_refused_not_the_environments_used(monkeypatch):
+    monkeypatch.setenv("ASN_PLANT_TOKEN", "s3cret")
+    with pytest.raises(PlantError, match="the token: a token is 1 to 64 printable"):
+        find_token(token="")
+    assert find_token() == "s3cret" and find_token(token="other") == "other"

@@ -102,7 +102,7 @@ def connect(url: str, **options: Any) -> Plant:
         return RemotePlant(
             lambda: SocketLink.open(host, port, timeout), url, timeout=timeout, token=token
         )
-    baud = int(_number(url, "baud", settings.get("baud", 9600)))
+    baud = _baud(url, settings.get("baud", 9600))
     return RemotePlant(
         lambda: SerialLink.open(target, baud, timeout), url, timeout=timeout, token=token
     )
@@ -115,11 +115,26 @@ def _host_port(url: str, target: str) -> tuple[str, int]:
     return host.strip("[]"), int(port)
 
 
-def _number(url: str, key: str, value: Any) -> float:
+MAX_TIMEOUT = 86400.0
+"""The longest `timeout` (a day): more is a typo, and inf would overflow."""
+MAX_BAUD = 10_000_000
+
+
+def _number(url: str, key: str, value: Any, most: float = MAX_TIMEOUT) -> float:
+    """`value` as a number above 0 and at most `most`; else one line naming `key`."""
     try:
         number = float(value)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise PlantError(f"{url}: {key} must be a number, not {value!r}") from None
     if not number > 0:
         raise PlantError(f"{url}: {key} must be positive, not {value!r}")
+    if not number <= most:
+        raise PlantError(f"{url}: {key} must be at most {most:g}, not {value!r}")
     return number
+
+
+def _baud(url: str, value: Any) -> int:
+    number = _number(url, "baud", value, MAX_BAUD)
+    if number != int(number):
+        raise PlantError(f"{url}: baud must be a whole number, not {value!r}")
+    return int(number)

@@ -79,7 +79,8 @@ Line = str | bytes
 
 
 def decode(line: Line) -> str:
-    """One received line as text: at most MAX_LINE bytes, ASCII, CR LF stripped.
+    """One received line as text: at most MAX_LINE bytes, printable ASCII
+    (a tab is not: fields are separated by spaces), CR LF stripped.
 
     >>> decode(b"SENSE\\r\\n")
     'SENSE'
@@ -89,7 +90,7 @@ def decode(line: Line) -> str:
     body = line[:-1] if line.endswith(b"\n") else line
     if len(body) + 1 > MAX_LINE:
         raise ProtocolError("line too long")
-    if any(b > 126 or (b < 32 and b not in (9, 10, 13)) for b in body):
+    if any(b > 126 or (b < 32 and b not in (10, 13)) for b in body):
         raise NotProtocol("not printable ASCII")
     text = body.decode("ascii")
     return text[:-1] if text.endswith("\r") else text
@@ -99,7 +100,7 @@ def _fields(line: Line) -> list[str]:
     text = decode(line)
     if "\n" in text or "\r" in text:
         raise ProtocolError("more than one line")
-    return text.split()
+    return text.split()  # spaces only: decode refused every other control byte
 
 
 def _cells(fields: Sequence[str]) -> tuple[int, ...]:

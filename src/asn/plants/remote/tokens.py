@@ -3,13 +3,16 @@
 Not in the listing. A token is 1 to 64 printable ASCII characters with no
 space (:func:`asn.plants.remote.protocol.check_token`); a file holds it on
 its first line (whitespace around it is dropped, so `echo s3cret > f`
-works); ASN_PLANT_TOKEN holds it in the environment. The server compares
+works; a blank first line is refused), and must be a regular file (a FIFO
+or a device is refused rather than waited on or read without end);
+ASN_PLANT_TOKEN holds it in the environment. The server compares
 it in constant time; the driver sends it in its HELLO.
 """
 
 from __future__ import annotations
 
 import os
+import stat
 
 from asn.core.plant import PlantError
 from asn.plants.remote.protocol import ProtocolError, check_token
@@ -22,12 +25,20 @@ MAX_TOKEN_FILE = 4096
 def read_token(path: str) -> str:
     """The token in the file at `path`; PlantError in one line if there is none."""
     try:
-        with open(path, "rb") as f:
-            data = f.read(MAX_TOKEN_FILE)
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
     except OSError as e:
         raise PlantError(f"cannot read the token file {path}: {e.strerror or e}") from None
-    lines = data.decode("ascii", "replace").strip().splitlines()
-    return _checked(lines[0].strip() if lines else "", f"the token file {path}")
+    with os.fdopen(fd, "rb") as f:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise PlantError(f"the token file {path} is not a regular file")
+        try:
+            data = f.read(MAX_TOKEN_FILE)
+        except OSError as e:
+            raise PlantError(f"cannot read the token file {path}: {e.strerror or e}") from None
+    first = data.decode("ascii", "replace").split("\n", 1)[0].strip()
+    if not first and data.strip():
+        raise PlantError(f"the token file {path}: its first line is blank")
+    return _checked(first, f"the token file {path}")
 
 
 def env_token() -> str | None:
