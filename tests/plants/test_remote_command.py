@@ -1,5 +1,6 @@
 """`asn plant serve`: its arguments, its one-line failures, and a served session."""
 
+import os
 import socket
 import subprocess
 import sys
@@ -19,7 +20,16 @@ CODE = "import sys; from asn.commands.plant import main; sys.exit(main(sys.argv[
         (["serve", "--port", "x"], "argument --port: invalid port value: 'x'"),
         (["serve", "--port", "70000"], "argument --port: invalid port value: '70000'"),
         (["serve", "--sim", "--gantry"], "not allowed with argument --sim"),
-        (["serve", "--idle-timeout", "soon"], "invalid float value"),
+        (
+            ["serve", "--idle-timeout", "soon"],
+            "argument --idle-timeout: must be 0 (never) or seconds above 0 and at most 86400, "
+            "not 'soon'",
+        ),
+        *[
+            (["serve", f"--idle-timeout={value}"], f"at most 86400, not '{value}'")
+            for value in ("nan", "inf", "-inf", "1e308", "-1", "86401", "-0.5")
+        ],
+        (["serve", "--token-file"], "expected one argument"),
         (["stop"], "invalid choice: 'stop'"),
     ],
 )
@@ -42,9 +52,24 @@ def test_a_port_in_use_is_one_line(capsys):
 
 def test_the_gantry_without_mujoco_is_one_line(monkeypatch, capsys):
     monkeypatch.setitem(sys.modules, "mujoco", None)  # as if not installed
-    assert main(["serve", "--gantry", "--port", "0"]) == 1
+    assert main(["serve", "--gantry", "--port", "0"]) == 2  # as every missing extra
     assert capsys.readouterr().err == (
         "asn plant: the gantry needs MuJoCo: pip install 'asn[gantry]'\n"
+    )
+
+
+@pytest.mark.parametrize("kind", ["fifo", "blank first line"])
+def test_a_bad_token_file_is_one_line_at_start(kind, tmp_path, capsys):
+    path = tmp_path / "token"
+    if kind == "fifo":
+        os.mkfifo(path)
+    else:
+        path.write_text("\ns3cret\n")
+    assert main(["serve", "--port", "0", "--token-file", str(path)]) == 2
+    said = {"fifo": "is not a regular file", "blank first line": ": its first line is blank"}
+    err = capsys.readouterr().err
+    assert err == f"asn plant: the token file {path}{said[kind]}\n".replace(
+        f"{path}is", f"{path} is"
     )
 
 

@@ -11,6 +11,8 @@ anything but loopback.
 
 from __future__ import annotations
 
+import argparse
+import math
 import sys
 from collections.abc import Sequence
 
@@ -49,10 +51,11 @@ def _parser() -> Parser:
     )
     serve.add_argument(
         "--idle-timeout",
-        type=float,
+        type=_idle_seconds,
         default=600.0,
         metavar="S",
-        help="let a silent controller go after S seconds (default 600)",
+        help="let a silent controller go after S seconds, at most 86400 "
+        "(default 600; 0: never)",
     )
     return parser
 
@@ -64,6 +67,21 @@ def _port(text: str) -> int:
 
 
 _port.__name__ = "port"
+
+MAX_IDLE = 86400.0
+
+
+def _idle_seconds(text: str) -> float:
+    """`--idle-timeout`: 0 (never) or a finite number of seconds up to MAX_IDLE."""
+    try:
+        seconds = float(text)
+    except ValueError:
+        seconds = math.nan
+    if not (seconds == 0 or 0 < seconds <= MAX_IDLE):
+        raise argparse.ArgumentTypeError(
+            f"must be 0 (never) or seconds above 0 and at most {MAX_IDLE:g}, not {text!r}"
+        )
+    return seconds
 
 
 def _plant(gantry: bool):
@@ -83,6 +101,7 @@ def _log(text: str) -> None:
 def main(argv: Sequence[str] | None = None) -> int:
     """`asn plant serve [--port N] [--host H] [--sim | --gantry]`."""
     args = _parser().parse_args(argv)
+    from asn.plants.gantry import NeedsMuJoCo
     from asn.plants.remote import PlantServer
     from asn.plants.remote.server import is_loopback
     from asn.plants.remote.tokens import TOKEN_ENV, find_token
@@ -102,7 +121,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         plant, name = _plant(args.gantry)
     except (ImportError, PlantError) as e:
         sys.stderr.write(f"asn plant: {e}\n")
-        return 1
+        return 2 if isinstance(e, ImportError | NeedsMuJoCo) else 1
     try:
         server = PlantServer(
             plant,

@@ -87,13 +87,17 @@ PHYSICS = dict(
 """The gantry's physical constants: SI units (N/m, N, N s/m, kg, m)."""
 
 
+class NeedsMuJoCo(PlantError):
+    """MuJoCo (the asn[gantry] extra) is not installed."""
+
+
 def _mujoco():
     if not os.environ.get("DISPLAY"):
         os.environ.setdefault("MUJOCO_GL", "egl")  # no window system: render offscreen
     try:
         import mujoco
     except ImportError:
-        raise PlantError("the gantry needs MuJoCo: pip install 'asn[gantry]'") from None
+        raise NeedsMuJoCo("the gantry needs MuJoCo: pip install 'asn[gantry]'") from None
     return mujoco
 
 
