@@ -162,3 +162,24 @@ def test_a_bad_token_file_is_one_line(content, message, tmp_path, capsys):
     assert main(["serve", "--port", "0", "--token-file", str(path)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("asn plant: " + message.format(path=path)) and err.count("\n") == 1
+
+
+@pytest.mark.parametrize(
+    "url, said",
+    [
+        ("tcp://127.0.0.1:9?timeout=inf", "timeout must be at most 86400, not 'inf'"),
+        ("tcp://127.0.0.1:9?timeout=1e300", "timeout must be at most 86400, not '1e300'"),
+        ("serial:loop://?baud=1e300", "baud must be at most 1e+07, not '1e300'"),
+        ("gcode:loop://?box=0:1,0:1,0:1&move_timeout=inf", "move_timeout must be at most 86400, not 'inf'"),
+    ],
+)
+def test_an_absurd_url_number_for_the_shell_is_one_line(url, said):
+    done = subprocess.run(
+        [sys.executable, "-m", "asn", "--plant", url],
+        input="BYE\n",
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode != 0 and "Traceback" not in done.stderr
+    assert done.stderr == f"asn: {url}: {said}\n"

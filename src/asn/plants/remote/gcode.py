@@ -568,10 +568,11 @@ def _positive(url: str, name: str, value: Any, most: float = math.inf) -> float:
         number = float(value)
     except (TypeError, ValueError, OverflowError):
         raise PlantError(f"{url}: {name} must be a number, not {value!r}") from None
-    if not (math.isfinite(number) and number > 0):
+    if not number > 0:
         raise PlantError(f"{url}: {name} must be positive, not {value!r}")
-    if number > most:
-        raise PlantError(f"{url}: {name} must be at most {most:g}, not {value!r}")
+    if not (math.isfinite(number) and number <= most):
+        limit = f"at most {most:g}" if math.isfinite(most) else "a finite number"
+        raise PlantError(f"{url}: {name} must be {limit}, not {value!r}")
     return number
 
 
