@@ -346,3 +346,25 @@ def test_an_overlong_first_line_is_drained_then_refused_cleanly(server):
     assert reader.readline() == b"ERR expected HELLO 2 first\n"  # no reset: all was read
     assert reader.readline() == b""
     sock.close()
+
+
+def test_the_largest_timeout_is_allowed():
+    with PlantServer(CartesianManipulator()) as server:
+        with connect(f"{server.url}?timeout=86400") as arm:
+            assert arm.timeout == 86400 and arm.sense() == (0, 0, 0)
+
+
+@pytest.mark.parametrize("query, baud", [("", 9600), ("?baud=10000000", 10_000_000)])
+def test_a_serial_plants_baud(monkeypatch, query, baud):
+    from asn.plants.remote import links
+
+    opened = []
+
+    def open_port(url, speed, timeout):
+        opened.append(speed)
+        raise links.LinkError("no port here")
+
+    monkeypatch.setattr(links.SerialLink, "open", staticmethod(open_port))
+    with pytest.raises(PlantError, match="no port here"):
+        connect(f"serial:loop://{query}")
+    assert opened == [baud]

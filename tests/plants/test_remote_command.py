@@ -9,6 +9,7 @@ import time
 import pytest
 
 from asn.commands.plant import main
+from asn.core.plant import PlantError
 
 CODE = "import sys; from asn.commands.plant import main; sys.exit(main(sys.argv[1:]))"
 
@@ -183,3 +184,24 @@ def test_an_absurd_url_number_for_the_shell_is_one_line(url, said):
     )
     assert done.returncode != 0 and "Traceback" not in done.stderr
     assert done.stderr == f"asn: {url}: {said}\n"
+
+
+@pytest.mark.parametrize("value, seconds", [("0", 0.0), ("0.5", 0.5), ("86400", 86400.0)])
+def test_an_idle_timeout_within_reason_is_taken(value, seconds):
+    from asn.commands.plant import _parser
+
+    assert _parser().parse_args(["serve", "--idle-timeout", value]).idle_timeout == seconds
+
+
+@pytest.mark.parametrize(
+    "error, status", [(PlantError("gantry: model broken"), 1), (ImportError("no numpy"), 2)]
+)
+def test_a_plant_that_cannot_start_is_one_line(monkeypatch, capsys, error, status):
+    import asn.commands.plant as command
+
+    def broken(gantry):
+        raise error
+
+    monkeypatch.setattr(command, "_plant", broken)
+    assert main(["serve", "--gantry", "--port", "0"]) == status
+    assert capsys.readouterr().err == f"asn plant: {error}\n"

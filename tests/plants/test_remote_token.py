@@ -252,3 +252,30 @@ def test_an_empty_token_given_is_refused_not_the_environments_used(monkeypatch):
     with pytest.raises(PlantError, match="the token: a token is 1 to 64 printable"):
         find_token(token="")
     assert find_token() == "s3cret" and find_token(token="other") == "other"
+
+
+def test_a_token_file_that_cannot_be_read_is_one_line(tmp_path, monkeypatch):
+    path = tmp_path / "token"
+    path.write_text("s3cret\n")
+
+    class Failing:
+        def __init__(self, fd, mode):
+            self.fd = fd
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            os.close(self.fd)
+            return False
+
+        def read(self, size):
+            raise OSError(5, "Input/output error")
+
+    import asn.plants.remote.tokens as tokens
+
+    monkeypatch.setattr(tokens.os, "fdopen", Failing)
+    monkeypatch.setattr(tokens.stat, "S_ISREG", lambda mode: True)
+    with pytest.raises(PlantError) as caught:
+        read_token(str(path))
+    assert str(caught.value) == f"cannot read the token file {path}: Input/output error"
