@@ -275,6 +275,15 @@ def test_the_feed_cap_itself_is_allowed(firmware):
     assert sim.moves_sent() == ["G1 X100.5 Y100 Z50 F3000"]
 
 
+def test_the_fastest_baud_is_allowed():
+    sim = SimMarlin()
+    try:
+        with connect("gcode:" + sim.url, box=BOX, baud=10_000_000, quiet=0.02) as arm:
+            assert arm.sense() == (0, 0, 0)
+    finally:
+        sim.close()
+
+
 def test_the_url_form():
     sim = SimGrbl()
     try:

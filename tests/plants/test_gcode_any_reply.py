@@ -350,3 +350,24 @@ def test_the_oks_of_a_boards_earlier_tries_are_dropped_before_the_next_command()
         assert plant.sense() == (0, 0, 0)
         plant.move_to(5, 0, 0)
         assert plant.sense() == (5, 0, 0) and firmware.position == [5, 0, 0]
+
+
+def test_the_largest_options_are_allowed():
+    firmware = Told("grbl", [], position=(0.0, 0.0, 0.0))
+    fake_time = SimpleNamespace(monotonic=firmware.clock.monotonic, sleep=firmware.clock.sleep)
+    with mock.patch.object(gcode, "time", fake_time), mock.patch.object(links, "time", fake_time):
+        plant = GcodePlant(
+            firmware,
+            "gcode:told",
+            firmware="grbl",
+            box=TOLD_BOX,
+            origin=(0, 0, 0),
+            timeout=86400,
+            move_timeout=86400,
+            quiet=86400,
+            mm=1000,
+            tolerance=1,
+            stepsize=32767,
+        )
+        assert (plant.io.timeout, plant.io.move_timeout, plant.io.quiet) == (86400,) * 3
+        assert (plant.mm, plant.tolerance, plant.stepsize) == (1000, 1, 32767)
