@@ -103,17 +103,6 @@ NUMBER = r"-?\d{1,6}(?:\.\d{1,4})?"
 """A number in a position report: digits, at most one point, no exponent."""
 
 
-def _numbers(url: str, values: Sequence[str], line: str) -> tuple[float, ...]:
-    """A report's numbers as floats; one that does not parse is a PlantError."""
-    try:
-        numbers = tuple(float(v) for v in values)
-    except ValueError:
-        numbers = (math.nan,)
-    if not all(math.isfinite(n) for n in numbers):
-        raise PlantError(f"{url}: unreadable position report {line[:40]!r}")
-    return numbers
-
-
 class Firmware:
     """How one firmware's commands, replies and stop look."""
 
@@ -171,7 +160,7 @@ class Marlin(Firmware):
                 found = self._POSITION.match(line)
                 if not found:
                     raise PlantError(f"{self.io.url}: unreadable position report {line[:40]!r}")
-                return _numbers(self.io.url, found.groups(), line)
+                return tuple(float(v) for v in found.groups())  # NUMBER: always a float
         raise PlantError(f"{self.io.url}: M114 gave no X: Y: Z: position")
 
     def stop(self) -> None:
@@ -206,7 +195,7 @@ class Grbl(Firmware):
         if not found:
             raise PlantError(f"{self.io.url}: unreadable status report {line[:40]!r}")
         state, *values = found.groups()
-        return state, _numbers(self.io.url, values, line)
+        return state, tuple(float(v) for v in values)
 
     def position(self) -> tuple[float, ...]:
         state, position = self.status()
