@@ -371,3 +371,27 @@ def test_the_largest_options_are_allowed():
         )
         assert (plant.io.timeout, plant.io.move_timeout, plant.io.quiet) == (86400,) * 3
         assert (plant.mm, plant.tolerance, plant.stepsize) == (1000, 1, 32767)
+
+
+def test_a_target_is_rounded_to_the_thousandths_sent_before_the_box_is_checked():
+    firmware = Told("marlin", [], position=(99.0, 0.0, 0.0))
+    fake_time = SimpleNamespace(monotonic=firmware.clock.monotonic, sleep=firmware.clock.sleep)
+    box = ((90, 100), (-10, 10), (-10, 10))
+    with mock.patch.object(gcode, "time", fake_time), mock.patch.object(links, "time", fake_time):
+        plant = GcodePlant(firmware, "gcode:told", box=box, origin=(99.9994, 0, 0), mm=0.001)
+        plant.move_to(1, 0, 0)  # X100.0004, sent as X100: the box's edge, inside
+        assert firmware.received[-3:] == ["G1 X100 Y0 Z0 F600", "M400", "M114"]
+
+
+@pytest.mark.parametrize("kind", ["marlin", "grbl"])
+def test_a_move_to_where_the_carriage_is_sends_nothing(kind):
+    for plant, firmware in _told(kind, []):
+        sent = len(firmware.received)
+        plant.move_to(60, 0, 0)
+        assert len(firmware.received) == sent
+    for plant, firmware in _told("grbl", []):
+        firmware.replies = ["<Idle|MPos:60.0004,0.000,0.000|FS:0,0>"]
+        plant.sense()
+        sent = len(firmware.received)
+        plant.move_to(60, 0, 0)  # less than a thousandth away: no G1
+        assert len(firmware.received) == sent

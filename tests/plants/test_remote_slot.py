@@ -52,12 +52,16 @@ def test_a_silent_peer_does_not_keep_the_token_holder_out():
 
 
 def test_many_silent_peers_do_not_keep_it_out_either():
-    with PlantServer(CartesianManipulator(), token=TOKEN) as server:
+    with PlantServer(CartesianManipulator(), token=TOKEN, hello_timeout=60) as server:
         peers = [_silent(server) for _ in range(MAX_PENDING + 4)]
         with connect(server.url, token=TOKEN, timeout=2) as arm:
             assert arm.sense() == (0, 0, 0)
-        evicted = [reader.read() for _, reader in peers[:4]]  # the longest waiting: dropped
-        assert evicted == [b""] * 4
+        evicted = [reader.read() for _, reader in peers[:5]]  # the longest waiting: dropped
+        assert evicted == [b""] * 5  # 4 by the silent ones, 1 by the token holder
+        for sock, _ in peers[5:]:  # the rest still wait for their HELLO
+            sock.setblocking(False)
+            with pytest.raises(BlockingIOError):
+                sock.recv(1)
         for sock, _ in peers:
             sock.close()
 
@@ -159,6 +163,14 @@ def test_an_absurd_timeout_is_refused_at_start(option, value):
     with pytest.raises(PlantError, match=r"timeout must be (above 0|a number)") as caught:
         Server(CartesianManipulator(), **{option: value})
     assert "\n" not in str(caught.value)
+
+
+def test_a_day_is_the_longest_timeout():
+    server = Server(CartesianManipulator(), idle_timeout=86400, hello_timeout=86400)
+    try:
+        assert server.idle_timeout == server.hello_timeout == 86400
+    finally:
+        server.stop()
 
 
 def test_no_idle_timeout_is_none():
