@@ -179,3 +179,23 @@ def test_no_idle_timeout_is_none():
         assert server.idle_timeout is None
     finally:
         server.stop()
+
+
+def test_stopping_drops_the_peers_that_have_not_said_hello():
+    server = Server(CartesianManipulator(), hello_timeout=60).start()
+    sock, reader = _silent(server)
+    started = time.monotonic()
+    server.stop()
+    assert reader.read() == b"" and time.monotonic() - started < 2
+    assert not any(thread.is_alive() for thread in server._threads)
+    sock.close()
+
+
+def test_a_peer_refused_as_busy_waits_for_no_hello():
+    with PlantServer(CartesianManipulator(), hello_timeout=60) as server:
+        with connect(server.url) as arm:
+            for _ in range(3):
+                with pytest.raises(PlantError, match="busy"):
+                    connect(server.url)
+            assert arm.sense() == (0, 0, 0)
+            assert server._pending == {}

@@ -232,7 +232,6 @@ class PlantServer:
     def _admit(self, sock: socket.socket) -> None:
         """A peer connected: refused at once if busy or held off, else heard out."""
         wait = self._held_off_for(_host(sock))
-        oldest = None
         with self._lock:
             busy = self._active is not None
             if not busy and not wait:
