@@ -315,8 +315,8 @@ def test_a_wrong_report_while_idle_cannot_carry_a_move_out(kind):
 def test_a_report_within_the_tolerance_is_believed(kind):
     for plant, firmware in _told(kind, [], tolerance=0.5):
         report = {
-            "marlin": "X:70.40 Y:0.00 Z:-0.40 E:0.00\nok",
-            "grbl": "<Idle|MPos:70.400,0.000,-0.400|FS:0,0>",
+            "marlin": "X:70.50 Y:0.00 Z:-0.50 E:0.00\nok",
+            "grbl": "<Idle|MPos:70.500,0.000,-0.500|FS:0,0>",
         }[kind]
         firmware.replies = [None, None, report]
         plant.move_to(70, 0, 0)
