@@ -199,3 +199,25 @@ def test_a_peer_refused_as_busy_waits_for_no_hello():
                     connect(server.url)
             assert arm.sense() == (0, 0, 0)
             assert server._pending == {}
+
+
+def _until(condition, seconds=5.0):
+    deadline = time.monotonic() + seconds
+    while not condition() and time.monotonic() < deadline:
+        time.sleep(0.01)
+    return condition()
+
+
+def test_the_servers_threads_are_counted_and_joined():
+    import threading
+
+    server = Server(CartesianManipulator(), hello_timeout=60).start()
+    with connect(server.url) as arm:
+        assert arm.sense() == (0, 0, 0)
+    assert _until(lambda: server._threads == set())  # the controller's, gone when it left
+    sock, reader = _silent(server)
+    assert _until(lambda: len(server._threads) == 1)  # the silent peer's, waiting
+    server.stop()
+    alive = [t for t in threading.enumerate() if t.name == "asn-plant-controller"]
+    assert alive == [] and server._threads == set()
+    sock.close()
