@@ -85,6 +85,7 @@ def test_a_peer_whose_hello_comes_after_anothers_is_told_busy_then():
             assert reader.readline() == b"ERR busy\n" and reader.read() == b""
             assert arm.sense() == (0, 0, 0)
         sock.close()
+        assert (server.served, server.refused) == (1, 1)
 
 
 def test_a_wrong_token_holds_its_address_off_doubling_and_logged():
