@@ -222,3 +222,15 @@ def test_the_servers_threads_are_counted_and_joined():
     alive = [t for t in threading.enumerate() if t.name == "asn-plant-controller"]
     assert alive == [] and server._threads == set()
     sock.close()
+
+
+def test_an_address_long_forgiven_starts_its_count_afresh():
+    server = Server(CartesianManipulator(), token=TOKEN, backoff=0.5)
+    try:
+        past = time.monotonic() - 61  # held off until a minute and more ago
+        server._held_off = {"192.0.2.1": (5, past), "192.0.2.2": (3, time.monotonic())}
+        assert server._wrong_token("192.0.2.3") == 0.5
+        assert set(server._held_off) == {"192.0.2.2", "192.0.2.3"}  # the first one forgotten
+        assert server._wrong_token("192.0.2.2") == 4.0  # the fourth wrong token: 0.5 * 2**3
+    finally:
+        server.stop()
