@@ -78,7 +78,8 @@ def test_a_peer_that_says_no_hello_in_time_is_let_go():
 
 
 def test_a_peer_whose_hello_comes_after_anothers_is_told_busy_then():
-    with PlantServer(CartesianManipulator()) as server:
+    said = []
+    with PlantServer(CartesianManipulator(), log=said.append) as server:
         sock, reader = _silent(server)  # connected first, HELLO later
         with connect(server.url) as arm:
             sock.sendall(b"HELLO 2\n")
@@ -86,6 +87,7 @@ def test_a_peer_whose_hello_comes_after_anothers_is_told_busy_then():
             assert arm.sense() == (0, 0, 0)
         sock.close()
         assert (server.served, server.refused) == (1, 1)
+    assert any(line.endswith(" refused (busy)") for line in _said(said, 4))
 
 
 def test_a_wrong_token_holds_its_address_off_doubling_and_logged():
