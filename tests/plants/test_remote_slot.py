@@ -236,3 +236,20 @@ def test_an_address_long_forgiven_starts_its_count_afresh():
         assert server._wrong_token("192.0.2.2") == 4.0  # the fourth wrong token: 0.5 * 2**3
     finally:
         server.stop()
+
+
+@pytest.mark.parametrize(
+    "token, hello, why",
+    [
+        (TOKEN, b"HELLO 2\n", "dropped (no token)"),
+        (None, b"HELLO 2 TOKEN s3cret\n", "dropped (a token, and this plant takes none)"),
+    ],
+)
+def test_the_log_says_which_token_was_wrong(token, hello, why):
+    said = []
+    with PlantServer(CartesianManipulator(), token=token, log=said.append) as server:
+        sock, reader = _silent(server)
+        sock.sendall(hello)
+        assert reader.readline().startswith(b"ERR ") and reader.read() == b""
+        sock.close()
+        assert _said(said, 2)[1].endswith(why)
