@@ -54,8 +54,7 @@ def _parser() -> Parser:
         type=_idle_seconds,
         default=600.0,
         metavar="S",
-        help="let a silent controller go after S seconds, at most 86400 "
-        "(default 600; 0: never)",
+        help="let a silent controller go after S seconds, at most 86400 (default 600; 0: never)",
     )
     return parser
 
