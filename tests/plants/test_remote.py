@@ -195,7 +195,7 @@ def test_the_server_stops_cleanly_with_a_controller_attached():
         arm.sense()
     with pytest.raises(PlantError, match="cannot connect"):
         arm.sense()  # the reconnect finds nobody
-    assert not s._acceptor.is_alive() and not s._handler.is_alive()
+    assert not s._acceptor.is_alive() and not any(t.is_alive() for t in s._threads)
 
 
 BAD_URLS = [
@@ -208,6 +208,16 @@ BAD_URLS = [
     ("tcp://127.0.0.1:7000?speed=3", "unknown option speed"),
     ("tcp://127.0.0.1:7000?timeout=0", "timeout must be positive"),
     ("tcp://127.0.0.1:7000?timeout=soon", "timeout must be a number"),
+    ("tcp://127.0.0.1:0", "expected tcp://HOST:PORT"),
+    ("tcp://127.0.0.1:7000?timeout=inf", "timeout must be at most 86400, not 'inf'"),
+    ("tcp://127.0.0.1:7000?timeout=1e300", "timeout must be at most 86400, not '1e300'"),
+    ("tcp://127.0.0.1:7000?timeout=86401", "timeout must be at most 86400"),
+    ("tcp://127.0.0.1:7000?timeout=nan", "timeout must be positive, not 'nan'"),
+    ("tcp://127.0.0.1:7000?timeout=-1", "timeout must be positive"),
+    ("serial:loop://?baud=inf", "baud must be at most 1e+07, not 'inf'"),
+    ("serial:loop://?baud=1e300", "baud must be at most 1e+07"),
+    ("serial:loop://?baud=9600.5", "baud must be a whole number, not '9600.5'"),
+    ("serial:loop://?baud=0", "baud must be positive"),
 ]
 
 
@@ -336,3 +346,25 @@ def test_an_overlong_first_line_is_drained_then_refused_cleanly(server):
     assert reader.readline() == b"ERR expected HELLO 2 first\n"  # no reset: all was read
     assert reader.readline() == b""
     sock.close()
+
+
+def test_the_largest_timeout_is_allowed():
+    with PlantServer(CartesianManipulator()) as server:
+        with connect(f"{server.url}?timeout=86400") as arm:
+            assert arm.timeout == 86400 and arm.sense() == (0, 0, 0)
+
+
+@pytest.mark.parametrize("query, baud", [("", 9600), ("?baud=10000000", 10_000_000)])
+def test_a_serial_plants_baud(monkeypatch, query, baud):
+    from asn.plants.remote import links
+
+    opened = []
+
+    def open_port(url, speed, timeout):
+        opened.append(speed)
+        raise links.LinkError("no port here")
+
+    monkeypatch.setattr(links.SerialLink, "open", staticmethod(open_port))
+    with pytest.raises(PlantError, match="no port here"):
+        connect(f"serial:loop://{query}")
+    assert opened == [baud]

@@ -1,5 +1,6 @@
 """`asn plant serve`: its arguments, its one-line failures, and a served session."""
 
+import os
 import socket
 import subprocess
 import sys
@@ -8,6 +9,7 @@ import time
 import pytest
 
 from asn.commands.plant import main
+from asn.core.plant import PlantError
 
 CODE = "import sys; from asn.commands.plant import main; sys.exit(main(sys.argv[1:]))"
 
@@ -19,7 +21,16 @@ CODE = "import sys; from asn.commands.plant import main; sys.exit(main(sys.argv[
         (["serve", "--port", "x"], "argument --port: invalid port value: 'x'"),
         (["serve", "--port", "70000"], "argument --port: invalid port value: '70000'"),
         (["serve", "--sim", "--gantry"], "not allowed with argument --sim"),
-        (["serve", "--idle-timeout", "soon"], "invalid float value"),
+        (
+            ["serve", "--idle-timeout", "soon"],
+            "argument --idle-timeout: must be 0 (never) or seconds above 0 and at most 86400, "
+            "not 'soon'",
+        ),
+        *[
+            (["serve", f"--idle-timeout={value}"], f"at most 86400, not '{value}'")
+            for value in ("nan", "inf", "-inf", "1e308", "-1", "86401", "-0.5")
+        ],
+        (["serve", "--token-file"], "expected one argument"),
         (["stop"], "invalid choice: 'stop'"),
     ],
 )
@@ -42,9 +53,24 @@ def test_a_port_in_use_is_one_line(capsys):
 
 def test_the_gantry_without_mujoco_is_one_line(monkeypatch, capsys):
     monkeypatch.setitem(sys.modules, "mujoco", None)  # as if not installed
-    assert main(["serve", "--gantry", "--port", "0"]) == 1
+    assert main(["serve", "--gantry", "--port", "0"]) == 2  # as every missing extra
     assert capsys.readouterr().err == (
         "asn plant: the gantry needs MuJoCo: pip install 'asn[gantry]'\n"
+    )
+
+
+@pytest.mark.parametrize("kind", ["fifo", "blank first line"])
+def test_a_bad_token_file_is_one_line_at_start(kind, tmp_path, capsys):
+    path = tmp_path / "token"
+    if kind == "fifo":
+        os.mkfifo(path)
+    else:
+        path.write_text("\ns3cret\n")
+    assert main(["serve", "--port", "0", "--token-file", str(path)]) == 2
+    said = {"fifo": "is not a regular file", "blank first line": ": its first line is blank"}
+    err = capsys.readouterr().err
+    assert err == f"asn plant: the token file {path}{said[kind]}\n".replace(
+        f"{path}is", f"{path} is"
     )
 
 
@@ -137,3 +163,45 @@ def test_a_bad_token_file_is_one_line(content, message, tmp_path, capsys):
     assert main(["serve", "--port", "0", "--token-file", str(path)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("asn plant: " + message.format(path=path)) and err.count("\n") == 1
+
+
+@pytest.mark.parametrize(
+    "url, said",
+    [
+        ("tcp://127.0.0.1:9?timeout=inf", "timeout must be at most 86400, not 'inf'"),
+        ("tcp://127.0.0.1:9?timeout=1e300", "timeout must be at most 86400, not '1e300'"),
+        ("serial:loop://?baud=1e300", "baud must be at most 1e+07, not '1e300'"),
+        ("gcode:loop://?box=0:1,0:1,0:1&move_timeout=inf", "move_timeout must be at most 86400, not 'inf'"),
+    ],
+)
+def test_an_absurd_url_number_for_the_shell_is_one_line(url, said):
+    done = subprocess.run(
+        [sys.executable, "-m", "asn", "--plant", url],
+        input="BYE\n",
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode != 0 and "Traceback" not in done.stderr
+    assert done.stderr == f"asn: {url}: {said}\n"
+
+
+@pytest.mark.parametrize("value, seconds", [("0", 0.0), ("0.5", 0.5), ("86400", 86400.0)])
+def test_an_idle_timeout_within_reason_is_taken(value, seconds):
+    from asn.commands.plant import _parser
+
+    assert _parser().parse_args(["serve", "--idle-timeout", value]).idle_timeout == seconds
+
+
+@pytest.mark.parametrize(
+    "error, status", [(PlantError("gantry: model broken"), 1), (ImportError("no numpy"), 2)]
+)
+def test_a_plant_that_cannot_start_is_one_line(monkeypatch, capsys, error, status):
+    import asn.commands.plant as command
+
+    def broken(gantry):
+        raise error
+
+    monkeypatch.setattr(command, "_plant", broken)
+    assert main(["serve", "--gantry", "--port", "0"]) == status
+    assert capsys.readouterr().err == f"asn plant: {error}\n"

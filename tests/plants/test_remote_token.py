@@ -5,6 +5,7 @@ it from `token=`, `token_file=` (also as a URL key) or ASN_PLANT_TOKEN,
 sends it in every HELLO (a reconnect's too), and a refusal is one line.
 """
 
+import os
 import socket
 import time
 
@@ -13,6 +14,7 @@ import pytest
 from asn import CartesianManipulator
 from asn.core.plant import PlantError
 from asn.plants.remote import PlantServer, connect
+from asn.plants.remote.tokens import find_token, read_token
 
 
 @pytest.fixture
@@ -38,11 +40,20 @@ def test_a_server_refuses_a_malformed_token(token):
         PlantServer(CartesianManipulator(), token=token)
 
 
-@pytest.mark.parametrize("options", [{}, {"token": "wrong"}, {"token": "s3cre"}])
+@pytest.mark.parametrize("options", [{"token": "wrong"}, {"token": "s3cre"}])
 def test_without_the_right_token_the_connection_is_refused(guarded, options):
     with pytest.raises(PlantError) as caught:
         connect(guarded.url, **options)
     assert str(caught.value) == f"{guarded.url}: plant refused the connection: token refused"
+
+
+def test_a_controller_with_no_token_is_told_one_is_required_and_how_to_give_it(guarded):
+    with pytest.raises(PlantError) as caught:
+        connect(guarded.url)
+    assert str(caught.value) == (
+        f"{guarded.url}: plant refused the connection: it requires a token: "
+        "add ?token_file=FILE to the URL, or set ASN_PLANT_TOKEN"
+    )
 
 
 def test_the_token_by_keyword_by_file_and_from_the_environment(guarded, tmp_path, monkeypatch):
@@ -126,7 +137,7 @@ def _raw(server, *lines, hello=True):
         (False, [b"GET / HTTP/1.1\r\n"], "dropped (not the protocol)"),
         (False, [b"HELLO " + b"2" * 200 + b"\n"], "dropped (not the protocol)"),
         (True, [b"SENSE\n", b"Host: x\n"], "dropped (not the protocol)"),
-        (False, [b"HELLO 2 TOKEN wrong\n"], "dropped (token refused)"),
+        (False, [b"HELLO 2 TOKEN wrong\n"], "dropped (token refused; its address held off 1 s)"),
     ],
 )
 def test_the_log_says_why_each_controller_went(hello, lines, why):
@@ -143,7 +154,9 @@ def test_the_log_says_why_each_controller_went(hello, lines, why):
 @pytest.mark.parametrize("hello", [False, True])
 def test_the_log_says_when_a_silent_controller_is_let_go(hello):
     said = []
-    with PlantServer(CartesianManipulator(), idle_timeout=0.2, log=said.append) as server:
+    with PlantServer(
+        CartesianManipulator(), idle_timeout=0.2, hello_timeout=0.2, log=said.append
+    ) as server:
         with socket.create_connection((server.host, server.port), timeout=5) as sock:
             reader = sock.makefile("rb")
             reader.readline()
@@ -154,7 +167,7 @@ def test_the_log_says_when_a_silent_controller_is_let_go(hello):
         deadline = time.monotonic() + 5
         while len(said) < 2 and time.monotonic() < deadline:
             time.sleep(0.01)
-    assert said[1].endswith(" let go (idle)")
+    assert said[1].endswith(" let go (idle)" if hello else " let go (no HELLO within 0.2 s)")
 
 
 class _Socket:
@@ -183,6 +196,86 @@ def test_a_peer_is_named_by_its_address(peer, text):
 
 def test_a_token_file_gives_its_first_line(guarded, tmp_path):
     path = tmp_path / "token"
-    path.write_text("\n  s3cret\nthe second line is a comment\n")
+    path.write_text("  s3cret \nthe second line is a comment\n")
     with connect(guarded.url, token_file=str(path)) as arm:
         assert arm.sense() == (0, 0, 0)
+
+
+def test_a_blank_first_line_is_refused_not_skipped(tmp_path):
+    path = tmp_path / "token"
+    path.write_text("\n  s3cret\n")
+    with pytest.raises(PlantError) as caught:
+        read_token(str(path))
+    assert str(caught.value) == f"the token file {path}: its first line is blank"
+
+
+@pytest.mark.parametrize("text", ["", "\n", "  \n\n"])
+def test_an_empty_token_file_is_refused(tmp_path, text):
+    path = tmp_path / "token"
+    path.write_text(text)
+    with pytest.raises(PlantError, match="a token is 1 to 64 printable characters"):
+        read_token(str(path))
+
+
+def test_a_fifo_for_a_token_file_is_refused_not_waited_on(tmp_path):
+    path = tmp_path / "fifo"
+    os.mkfifo(path)
+    with pytest.raises(PlantError) as caught:
+        read_token(str(path))  # no writer: an open() would wait for ever
+    assert str(caught.value) == f"the token file {path} is not a regular file"
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="no /dev/zero")
+def test_a_device_for_a_token_file_is_refused():
+    with pytest.raises(PlantError, match="the token file /dev/zero is not a regular file"):
+        read_token("/dev/zero")
+
+
+def test_a_huge_token_file_is_read_only_as_far_as_its_first_line(tmp_path):
+    path = tmp_path / "token"
+    with open(path, "wb") as f:
+        f.write(b"s3cret\n")
+        f.truncate(2**40)  # sparse: a terabyte of zeros after the token, read whole no more
+    assert read_token(str(path)) == "s3cret"
+
+
+def test_the_environments_token_is_checked_too(monkeypatch):
+    monkeypatch.setenv("ASN_PLANT_TOKEN", "two words")
+    with pytest.raises(PlantError, match="ASN_PLANT_TOKEN: a token is 1 to 64 printable"):
+        find_token()
+    monkeypatch.setenv("ASN_PLANT_TOKEN", "  ")
+    assert find_token() is None
+
+
+def test_an_empty_token_given_is_refused_not_the_environments_used(monkeypatch):
+    monkeypatch.setenv("ASN_PLANT_TOKEN", "s3cret")
+    with pytest.raises(PlantError, match="the token: a token is 1 to 64 printable"):
+        find_token(token="")
+    assert find_token() == "s3cret" and find_token(token="other") == "other"
+
+
+def test_a_token_file_that_cannot_be_read_is_one_line(tmp_path, monkeypatch):
+    path = tmp_path / "token"
+    path.write_text("s3cret\n")
+
+    class Failing:
+        def __init__(self, fd, mode):
+            self.fd = fd
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            os.close(self.fd)
+            return False
+
+        def read(self, size):
+            raise OSError(5, "Input/output error")
+
+    import asn.plants.remote.tokens as tokens
+
+    monkeypatch.setattr(tokens.os, "fdopen", Failing)
+    monkeypatch.setattr(tokens.stat, "S_ISREG", lambda mode: True)
+    with pytest.raises(PlantError) as caught:
+        read_token(str(path))
+    assert str(caught.value) == f"cannot read the token file {path}: Input/output error"
