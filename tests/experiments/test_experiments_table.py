@@ -12,7 +12,7 @@ from asn import Machine
 from asn.census import FROZEN_STARTS, TAIL, Session
 from asn.core.config import Config
 from asn.experiments import actuator, arithmetic, common, goal, representation
-from asn.experiments.measures import bootstrap_interval
+from asn.experiments.measures import bootstrap_interval, share_interval
 
 SHORT = Session(learn_steps=(20, 40), frozen_steps=10, frozen_starts=FROZEN_STARTS[:2])
 STATES = [45974, 7]
@@ -232,6 +232,10 @@ def _result(distances, frozen, periods):
     }
 
 
+# three states, too few to measure a correlation: each its own block
+EVIDENCE_3 = {"n": 3, "n_effective": 3.0, "block": 1}
+
+
 def test_session_figures_by_hand():
     session = Session(learn_steps=(5, 10), frozen_steps=8)
     frozen = [[0, 1, 2], [3, 0.5, 9]]
@@ -240,18 +244,35 @@ def test_session_figures_by_hand():
     assert got == {
         "built": True,
         "distance": {
-            "5": {"q25": 3.0, "median": 4.0, "q75": 5.0, "mean": 4.0, "interval": [2.0, 6.0]},
-            "10": {"q25": 1.5, "median": 2.0, "q75": 2.5, "mean": 2.0, "interval": [1.0, 3.0]},
+            "5": {
+                "q25": 3.0,
+                "median": 4.0,
+                "q75": 5.0,
+                "mean": 4.0,
+                **EVIDENCE_3,
+                "interval": [2.0, 6.0],
+            },
+            "10": {
+                "q25": 1.5,
+                "median": 2.0,
+                "q75": 2.5,
+                "mean": 2.0,
+                **EVIDENCE_3,
+                "interval": [1.0, 3.0],
+            },
         },
         "frozen_distance": {
             "q25": 0.625,
             "median": 1.5,
             "q75": 2.75,
             "mean": 15.5 / 6,
-            "interval": list(bootstrap_interval(frozen)),
+            **EVIDENCE_3,
+            "interval": list(bootstrap_interval(frozen)),  # block 1: the iid bootstrap
         },
         "frozen_within_1": 0.5,  # 0, 1, 0.5 of six
-        "frozen_within_1_interval": list(bootstrap_interval(np.array(frozen) <= 1, np.mean)),
+        # Clopper-Pearson at 3 effective states, 1.5 of them within 1
+        "frozen_within_1_interval": list(share_interval(1.5, 3)),
+        "frozen_within_1_n_effective": 3.0,
         "frozen": {"stopped": 2 / 6, "oscillating": 2 / 6, "cycle": 1 / 6, "unsettled": 1 / 6},
         # from 10 10 10, 5 steps leave 5 a joint; the frozen starts' 8 steps
         # leave (2, 62, 47) from 10 70 -55, the median of the five
@@ -986,25 +1007,29 @@ def _frozen(rows):
     return {"frozen_distance": np.array(rows, dtype=float)}
 
 
-# (fixed, float, p, apart, differ): one frozen run per state, six states
+# (fixed, float, p, difference, differ): one frozen run per state, six states
 DIFFERENCES = [
-    ([[1] * 6], [[2] * 6], 2 / 64, True, True),  # all six closer in fixed: p 1/32, apart
-    ([[1] * 6], [[1] * 6], 1.0, False, False),  # level
-    ([[1, 2, 3, 4, 5, 6]], [[2, 1, 4, 3, 6, 5]], 1.0, False, False),  # 3 up, 3 down
-    ([[1, 1, 1, 1, 1, 2]], [[1, 1, 1, 1, 1, 3]], 1.0, False, False),  # one signed pair
+    ([[1] * 6], [[2] * 6], 2 / 64, -1.0, True),  # all six 1 closer in fixed
+    ([[1] * 6], [[1] * 6], 1.0, 0.0, False),  # level
+    ([[1, 2, 3, 4, 5, 6]], [[2, 1, 4, 3, 6, 5]], 1.0, 0.0, False),  # 3 up, 3 down
+    ([[1, 1, 1, 1, 1, 2]], [[1, 1, 1, 1, 1, 3]], 1.0, -1 / 6, False),  # one signed pair
 ]
 
 
-@pytest.mark.parametrize("fixed, floating, p, apart, differ", DIFFERENCES)
-def test_arithmetic_difference_by_hand(fixed, floating, p, apart, differ):
+@pytest.mark.parametrize("fixed, floating, p, difference, differ", DIFFERENCES)
+def test_arithmetic_difference_by_hand(fixed, floating, p, difference, differ):
     got = common.arithmetic_difference(_frozen(fixed), _frozen(floating))
-    assert got == {"sign_test_p": pytest.approx(p), "intervals_separate": apart, "differ": differ}
+    assert got["sign_test_p"] == pytest.approx(p)
+    assert got["difference"] == pytest.approx(difference)
+    assert got["differ"] is differ
+    assert (got["n"], got["n_effective"]) == (6, 6.0)
 
 
-def test_a_difference_the_intervals_show_alone():
+def test_medians_apart_with_no_paired_difference_do_not_differ():
     # six states, two runs each: the per-state means tie (1.5 both ways), so
-    # the sign test sees nothing, but the medians' intervals are apart
+    # the paired difference is 0 in every state, though the medians' spreads differ
     fixed = [[1, 1, 1, 1, 1, 1], [2, 2, 2, 2, 2, 2]]
     floating = [[0, 0, 0, 0, 0, 0], [3, 3, 3, 3, 3, 3]]
     got = common.arithmetic_difference(_frozen(fixed), _frozen(floating))
-    assert got["sign_test_p"] == 1.0 and got["differ"] == got["intervals_separate"]
+    assert got["sign_test_p"] == 1.0 and got["interval"] == [0.0, 0.0]
+    assert got["differ"] is False

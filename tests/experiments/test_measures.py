@@ -194,40 +194,59 @@ def test_the_frozen_share_within_1_and_its_interval():
     from asn.census import APPENDIX_A
     from asn.experiments.common import session_bound, session_figures
 
-    # 100 states: 20 at 0.5, 20 at 1.0, 20 at 1.5, 40 at 3.0: 40% within 1
-    frozen = np.array([[0.5] * 20 + [1.0] * 20 + [1.5] * 20 + [3.0] * 40])
-    result = {
-        "distance": [np.linspace(1.0, 4.0, 100)],
-        "frozen_distance": frozen,
-        "frozen_period": np.zeros((1, 100), dtype=np.int64),
-    }
+    # 100 states: 20 at 0.5, 20 at 1.0, 20 at 1.5, 40 at 3.0: 40% within 1,
+    # in a shuffled order (independent neighbours) and sorted (runs of equals)
+    sorted_ = np.array([[0.5] * 20 + [1.0] * 20 + [1.5] * 20 + [3.0] * 40])
+    shuffled = sorted_[:, np.random.default_rng(3).permutation(100)]
     session = APPENDIX_A.replace(learn_steps=(1,), frozen_steps=8)
-    figures = session_figures(result, session)
+    found = {}
+    for name, frozen in (("shuffled", shuffled), ("sorted", sorted_)):
+        result = {
+            "distance": [np.linspace(1.0, 4.0, 100)],
+            "frozen_distance": frozen,
+            "frozen_period": np.zeros((1, 100), dtype=np.int64),
+        }
+        found[name] = session_figures(result, session)
+    figures = found["shuffled"]
     assert figures["built"] is True
-    assert figures["frozen_within_1"] == 0.4
+    assert figures["frozen_within_1"] == found["sorted"]["frozen_within_1"] == 0.4
     low, high = figures["frozen_within_1_interval"]
     assert 0.25 < low < 0.4 < high < 0.55
+    assert figures["frozen_within_1_n_effective"] > 60
+    assert found["sorted"]["frozen_within_1_n_effective"] < 20
+    low_sorted, high_sorted = found["sorted"]["frozen_within_1_interval"]
+    assert low_sorted < low and high < high_sorted
+    assert figures["frozen_distance"]["n"] == 100
     assert figures["bound"] == session_bound(session)  # the goal 0 0 0 by default
+
+
+NOISE = np.random.default_rng(5).standard_normal((2, 200))
 
 
 @pytest.mark.parametrize(
     "fixed, floating, differ",
     [
-        ([[1.0] * 20], [[1.0] * 20], False),  # the same: no sign, no gap
+        ([[1.0] * 20], [[1.0] * 20], False),  # the same: no difference at all
         ([[1.0 + k / 100 for k in range(20)]], [[9.0 + k / 100 for k in range(20)]], True),
-        ([[1.0, 2.0, 3.0, 4.0]], [[1.5, 2.5, 3.5, 4.5]], False),  # 4 of 4 below: p = 0.125
-        # 20 of 20 a little below (p = 2e-6), the intervals overlapping: the test says so
+        # every state 0.5 closer in fixed point: a difference of -0.5, no spread
+        ([[1.0, 2.0, 3.0, 4.0]], [[1.5, 2.5, 3.5, 4.5]], True),
         ([[float(k) for k in range(20)]], [[k + 0.01 for k in range(20)]], True),
+        # the paired differences noise about 0: no effect, whatever p says
+        ([NOISE[0]], [NOISE[0] + NOISE[1]], False),
     ],
 )
-def test_fixed_against_float_differs_only_by_the_test_or_the_intervals(fixed, floating, differ):
+def test_fixed_against_float_differs_by_the_paired_difference_s_interval(fixed, floating, differ):
     from asn.experiments.common import arithmetic_difference
 
     got = arithmetic_difference(
         {"frozen_distance": np.array(fixed)}, {"frozen_distance": np.array(floating)}
     )
     assert got["differ"] is differ
-    assert got["differ"] == (got["sign_test_p"] < 0.05 or got["intervals_separate"])
+    low, high = got["interval"]
+    assert got["differ"] == (high < 0 or low > 0)
+    assert got["difference"] == pytest.approx(np.mean(fixed) - np.mean(floating))
+    assert low <= got["difference"] <= high
+    assert got["n"] == len(fixed[0]) and 0 < got["n_effective"] <= got["n"]
 
 
 def test_p_text_at_its_edge():

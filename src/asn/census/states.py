@@ -7,11 +7,12 @@ not skipped.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable
 
 import numpy as np
 
-from asn.core.fixedpoint import N_STATES
+from asn.core.fixedpoint import N_STATES, Random
 from asn.core.machine import APPENDIX_A_RND
 
 
@@ -86,3 +87,50 @@ def parse_ints(text: str) -> list[int]:
         return [int(item) for item in items]
     except ValueError:
         raise ValueError(f"expected comma-separated integers, got {text!r}") from None
+
+
+# -- the generator's cycle ------------------------------------------------------
+
+
+@functools.cache
+def _cycle() -> tuple[np.ndarray, np.ndarray]:
+    """RND's one cycle from 45974: (the state at each draw, each state's draw).
+
+    31421 s + 6927 mod 2^16 has full period (31421 = 1 mod 4, 6927 odd), so
+    the 65,536 draws from 45974 visit every state once.
+    """
+    order = np.empty(N_STATES, dtype=np.int64)
+    state = APPENDIX_A_RND
+    for draw in range(N_STATES):
+        order[draw] = state
+        state = (state * Random.MULTIPLIER + Random.INCREMENT) % N_STATES
+    position = np.empty(N_STATES, dtype=np.int64)
+    position[order] = np.arange(N_STATES, dtype=np.int64)
+    return order, position
+
+
+def cycle_position(rnds) -> np.ndarray:
+    """Each state's place on RND's cycle: the draws from 45974 to it.
+
+    A state k draws after another runs the same noise k draws later, so
+    states near each other on the cycle run nearly the same session.
+
+    >>> cycle_position([45974, 11469]).tolist()
+    [0, 1]
+    """
+    return _cycle()[1][np.asarray(rnds, dtype=np.int64)]
+
+
+def cycle_states(count: int) -> np.ndarray:
+    """`count` states evenly along RND's cycle, sorted: the states
+    ``(j * 65536) // count`` draws after 45974, j = 0..count-1, so 45974
+    (j = 0) is always one of them and neighbours are 65,536/count draws
+    apart.
+
+    >>> cycle_states(2).tolist()
+    [13206, 45974]
+    """
+    if not 1 <= count <= N_STATES:
+        raise ValueError("count must be 1..65536")
+    draws = (np.arange(count, dtype=np.int64) * N_STATES) // count
+    return np.sort(_cycle()[0][draws])

@@ -39,7 +39,14 @@ from asn.census.runners import chunk_states, execute
 from asn.census.runners import states as runner_states
 from asn.core.config import ARITHMETICS, Config
 from asn.core.fixedpoint import N_STATES
-from asn.experiments.measures import bootstrap_interval, paired_sign_test, perfect_bound, separated
+from asn.experiments.measures import (
+    bootstrap_interval,
+    evidence,
+    paired_difference,
+    paired_sign_test,
+    perfect_bound,
+    share_evidence,
+)
 
 __all__ = [
     "DEFAULT_CHUNK",
@@ -285,10 +292,14 @@ def outcomes(periods) -> dict[str, float]:
     }
 
 
-def interval(values, statistic=np.median) -> list[float]:
-    """The 95% bootstrap interval of `statistic` over the states (the last
-    axis of `values`), as a JSON list."""
-    return list(bootstrap_interval(values, statistic))
+def interval(values, statistic=np.median, rnds=None) -> list[float]:
+    """The 95% interval of `statistic` over the states (the last axis of
+    `values`), as a JSON list: with the states' `rnds`, the moving-block
+    bootstrap along RND's cycle (:func:`asn.experiments.measures.block_interval`);
+    without, the iid bootstrap of independent runs."""
+    if rnds is None:
+        return list(bootstrap_interval(values, statistic))
+    return evidence(values, rnds, statistic)["interval"]
 
 
 def session_bound(session: Session = APPENDIX_A, goal=(0, 0, 0)) -> dict:
@@ -310,33 +321,41 @@ def session_figures(result: dict, session: Session = APPENDIX_A, goal=(0, 0, 0))
     """The figures of one configuration's session: distance at each
     checkpoint, frozen distance and frozen outcomes (JSON-ready), each
     median and share with its 95% interval over the states, and the bound
-    for `goal`. Every configuration runs; "built" stays True so that readers
-    of earlier JSON files read these alike."""
+    for `goal`. Each median carries "n" (states), "n_effective" and the
+    "block" of its interval (:func:`asn.experiments.measures.evidence`,
+    the states in cycle order by their "rnd", as given without one); the
+    share within 1 has the Clopper-Pearson interval at n_effective states.
+    Every configuration runs; "built" stays True so that readers of earlier
+    JSON files read these alike."""
+    rnds = result.get("rnd")
     checkpoints = {
-        str(n): {**summary(result["distance"][i]), "interval": interval(result["distance"][i])}
+        str(n): {**summary(result["distance"][i]), **evidence(result["distance"][i], rnds)}
         for i, n in enumerate(session.learn_steps)
     }
-    frozen = result["frozen_distance"]
+    frozen = np.asarray(result["frozen_distance"])
+    within = share_evidence(frozen <= 1, rnds)
     return {
         "built": True,
         "distance": checkpoints,
-        "frozen_distance": {**summary(frozen), "interval": interval(frozen)},
+        "frozen_distance": {**summary(frozen), **evidence(frozen, rnds)},
         "frozen_within_1": float((frozen <= 1).mean()),
-        "frozen_within_1_interval": interval(frozen <= 1, np.mean),
+        "frozen_within_1_interval": within["interval"],
+        "frozen_within_1_n_effective": within["n_effective"],
         "frozen": outcomes(result["frozen_period"]),
         "bound": session_bound(session, goal),
     }
 
 
 def arithmetic_difference(fixed: dict, floating: dict) -> dict:
-    """Fixed point against float over the same states: each state's mean
-    frozen distance compared by the paired sign test, and whether the
-    medians' intervals separate."""
-    a = fixed["frozen_distance"].mean(axis=0)
-    b = floating["frozen_distance"].mean(axis=0)
-    p = paired_sign_test(a, b)
-    apart = separated(interval(fixed["frozen_distance"]), interval(floating["frozen_distance"]))
-    return {"sign_test_p": p, "intervals_separate": apart, "differ": bool(p < 0.05 or apart)}
+    """Fixed point against float over the same states, by each state's mean
+    frozen distance: the effect (the mean paired difference, fixed minus
+    float, with its paired block-bootstrap interval, "n" and "n_effective"),
+    "differ" where that interval excludes 0, and the paired sign test's p
+    (which counts the states as independent)."""
+    a = np.asarray(fixed["frozen_distance"]).mean(axis=0)
+    b = np.asarray(floating["frozen_distance"]).mean(axis=0)
+    effect = paired_difference(a, b, fixed.get("rnd"))
+    return {**effect, "sign_test_p": paired_sign_test(a, b)}
 
 
 def sessions(

@@ -30,8 +30,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
+
+from asn.census.states import cycle_position
 
 __all__ = [
     "LEVEL",
@@ -41,6 +44,17 @@ __all__ = [
     "separated",
     "perfect_bound",
     "share",
+    "cycle_position",
+    "along_cycle",
+    "autocorrelation",
+    "Dependence",
+    "dependence",
+    "block_rows",
+    "block_interval",
+    "evidence",
+    "paired_difference",
+    "share_interval",
+    "share_evidence",
 ]
 
 LEVEL = 0.95
@@ -139,8 +153,8 @@ def _medians(data: np.ndarray, rows: np.ndarray) -> np.ndarray:
 def _means(data: np.ndarray, rows: np.ndarray) -> np.ndarray:
     sums = data.reshape(-1, data.shape[-1]).sum(axis=0)
     out = np.empty(len(rows))
-    for first, counts in _counts(rows, data.shape[-1]):
-        out[first : first + len(counts)] = counts @ sums / data.size
+    for first in range(0, len(rows), BLOCK):
+        out[first : first + BLOCK] = sums[rows[first : first + BLOCK]].sum(axis=1) / data.size
     return out
 
 
@@ -185,3 +199,289 @@ def perfect_bound(starts, goals, steps: int, stepsize: int = 1) -> np.ndarray:
     reach = float(steps) * abs(float(stepsize))
     left = np.maximum(0.0, np.abs(start - goal) - reach)
     return np.sqrt((left**2).sum(axis=-1))
+
+
+# -- dependence along RND's cycle -------------------------------------------------
+
+
+def along_cycle(values, rnds=None) -> np.ndarray:
+    """The states (the last axis of `values`) in their order along RND's
+    cycle (:func:`asn.census.states.cycle_position`), or as given when
+    `rnds` is None (values already in cycle order, or independent runs)."""
+    data = np.asarray(values, dtype=float)
+    if rnds is None:
+        return data
+    rnds = np.asarray(rnds, dtype=np.int64).reshape(-1)
+    if rnds.size != data.shape[-1]:
+        raise ValueError(f"one RND state per value: {rnds.size} states, {data.shape[-1]} values")
+    return data[..., np.argsort(cycle_position(rnds), kind="stable")]
+
+
+def autocorrelation(values, rnds=None, lags: int | None = None) -> np.ndarray:
+    """rho_0 .. rho_lags of each state's outcome against its neighbours on the cycle.
+
+    A state's outcome is its mean over the leading axes (its runs); lag k
+    pairs each state with the k-th next state of the sample along the
+    cycle, wrapping round (the cycle closes): rho_k = c_k / c_0 with
+    c_k = sum (x_t - mean)(x_{t+k} - mean). `lags` defaults to n // 2. A
+    constant outcome is uncorrelated (rho_k = 0 for k >= 1).
+
+    >>> autocorrelation([1, 2, 1, 2]).tolist()
+    [1.0, -1.0, 1.0]
+    """
+    x = along_cycle(values, rnds)
+    x = x.reshape(-1, x.shape[-1]).mean(axis=0)
+    n = x.size
+    lags = n // 2 if lags is None else min(int(lags), n - 1)
+    d = x - x.mean()
+    power = np.abs(np.fft.rfft(d)) ** 2
+    c = np.fft.irfft(power, n)[: lags + 1]
+    if c[0] <= 1e-12 * max(1.0, float(np.abs(x).max()) ** 2 * n):
+        return np.eye(1, lags + 1).reshape(-1)
+    return c / c[0]
+
+
+@dataclass(frozen=True)
+class Dependence:
+    """How independent a sample of states is.
+
+    `lags`: rho_1 .. rho_lags are summed (Geyer's initial positive sequence:
+    the pairs rho_2m + rho_2m+1, rho_0 = 1, up to the first that is not
+    positive); `tau` = 1 + 2 (rho_1 + ... + rho_lags), at least 1;
+    `n_effective` = n / tau, the number of independent states with the
+    same variance of the mean; `block` = the block length of the moving-block
+    bootstrap, :data:`BLOCK_FACTOR` times `lags` but at most a quarter of
+    the states (at least four blocks) and at least 1; `widen` = sqrt(tau /
+    tau_block), where tau_block = 1 + 2 sum (1 - k / block) rho_k over the
+    same lags is what the circular block bootstrap's variance of a mean
+    estimates (the Bartlett weights of Kunsch 1989): the factor, at least 1,
+    by which its interval is widened about the estimate to make up the
+    correlation the blocks cut.
+    """
+
+    n: int
+    lags: int
+    tau: float
+    n_effective: float
+    block: int
+    widen: float
+
+
+BLOCK_FACTOR = 3
+"""Block length over the lags the correlation is measurably positive."""
+
+
+def dependence(values, rnds=None) -> Dependence:
+    """The :class:`Dependence` of the states' outcomes along the cycle.
+
+    >>> dependence([5.0, 5.0, 5.0, 5.0])
+    Dependence(n=4, lags=1, tau=1.0, n_effective=4.0, block=1, widen=1.0)
+    """
+    rho = autocorrelation(values, rnds)
+    n = np.shape(values)[-1]
+    pairs = rho[: 2 * (rho.size // 2)].reshape(-1, 2).sum(axis=1)
+    stop = int(np.argmax(pairs <= 0)) if np.any(pairs <= 0) else pairs.size
+    lags = max(0, 2 * stop - 1)
+    tau = max(1.0, 1.0 + 2.0 * float(rho[1 : lags + 1].sum()))
+    block = max(1, min(n // 4, BLOCK_FACTOR * lags))
+    k = np.arange(1, min(lags + 1, block))
+    cut = 1.0 + 2.0 * float(((1.0 - k / block) * rho[k]).sum())
+    widen = math.sqrt(tau / cut) if 0 < cut < tau else 1.0
+    return Dependence(n, lags, tau, n / tau, block, widen)
+
+
+def block_rows(count: int, block: int, resamples: int, seed: int = 1982) -> np.ndarray:
+    """Moving-block (circular) resamples of `count` states in cycle order:
+    (resamples, count) indices, each row ceil(count / block) blocks of
+    `block` consecutive states from uniform starts, wrapping round, cut to
+    `count`.
+
+    >>> block_rows(4, 4, 1, seed=0).tolist()
+    [[3, 0, 1, 2]]
+    """
+    if resamples < 1:
+        raise ValueError(f"resamples must be at least 1, not {resamples}")
+    block = min(max(1, int(block)), count)
+    blocks = -(-count // block)
+    starts = np.random.default_rng(seed).integers(0, count, size=(resamples, blocks))
+    rows = (starts[:, :, None] + np.arange(block)) % count
+    return rows.reshape(resamples, -1)[:, :count]
+
+
+def block_interval(
+    values,
+    rnds=None,
+    statistic: Statistic = np.median,
+    *,
+    block: int | None = None,
+    resamples: int = RESAMPLES,
+    level: float = LEVEL,
+    seed: int = 1982,
+) -> tuple[float, float]:
+    """The moving-block bootstrap's percentile interval of `statistic`.
+
+    As :func:`bootstrap_interval`, but the states are put in cycle order and
+    resampled in blocks of neighbours (:func:`block_rows`), so a resample
+    keeps the dependence of nearby states. By default the block is the
+    measured one (:func:`dependence`) and the interval is widened by its
+    `widen`; a `block` given is used as is (1: the iid bootstrap).
+    """
+    data = along_cycle(values, rnds)
+    if data.size == 0:
+        raise ValueError("an interval needs at least one value")
+    found = dependence(data)
+    widen = found.widen if block is None else 1.0
+    rows = block_rows(data.shape[-1], found.block if block is None else block, resamples, seed)
+    estimate = float(statistic(data.reshape(-1)))
+    return _widened(estimate, _percentiles(_estimates(data, rows, statistic), level), widen)
+
+
+def _percentiles(estimates: np.ndarray, level: float) -> tuple[float, float]:
+    tail = (1.0 - level) / 2.0
+    low, high = np.quantile(estimates, [tail, 1.0 - tail])
+    return float(low), float(high)
+
+
+def _widened(estimate: float, interval: tuple[float, float], by: float) -> tuple[float, float]:
+    """`interval` stretched about `estimate` by the factor `by`."""
+    low, high = interval
+    return estimate - (estimate - low) * by, estimate + (high - estimate) * by
+
+
+def evidence(values, rnds=None, statistic: Statistic = np.median) -> dict:
+    """A headline figure's evidence, JSON-ready: "n" (states), "n_effective",
+    "block" and the block bootstrap's "interval"."""
+    data = along_cycle(values, rnds)
+    found = dependence(data)
+    low, high = block_interval(data, None, statistic)
+    return {
+        "n": found.n,
+        "n_effective": round(found.n_effective, 1),
+        "block": found.block,
+        "interval": [low, high],
+    }
+
+
+def paired_difference(
+    first,
+    second,
+    rnds=None,
+    statistic: Statistic = np.mean,
+    *,
+    resamples: int = RESAMPLES,
+    level: float = LEVEL,
+    seed: int = 1982,
+) -> dict:
+    """The effect of one condition against another on the same states.
+
+    "difference" = statistic(first) - statistic(second); its "interval" is
+    the paired moving-block bootstrap (the same resampled states for both,
+    the block measured on the per-state differences); "differ" says the
+    interval excludes 0. With "n", "n_effective" and "block".
+
+    >>> paired_difference([3.0, 4, 5, 6], [1.0, 1, 1, 1])["difference"]
+    3.5
+    """
+    a = np.asarray(first, dtype=float)
+    b = np.asarray(second, dtype=float)
+    if a.shape != b.shape or a.size == 0:
+        raise ValueError(f"paired values need equal shapes, not {a.shape} and {b.shape}")
+    a, b = along_cycle(a, rnds), along_cycle(b, rnds)
+    found = dependence(a - b)
+    rows = block_rows(a.shape[-1], found.block, resamples, seed)
+    estimates = _estimates(a, rows, statistic) - _estimates(b, rows, statistic)
+    difference = float(statistic(a.reshape(-1)) - statistic(b.reshape(-1)))
+    low, high = _widened(difference, _percentiles(estimates, level), found.widen)
+    return {
+        "difference": difference,
+        "interval": [low, high],
+        "differ": bool(low > 0 or high < 0),
+        "n": found.n,
+        "n_effective": round(found.n_effective, 1),
+        "block": found.block,
+    }
+
+
+# -- exact intervals for shares ---------------------------------------------------
+
+
+def share_interval(successes: float, trials: float, level: float = LEVEL) -> tuple[float, float]:
+    """The Clopper-Pearson interval of a share: `successes` of `trials`.
+
+    The bounds are beta quantiles (lower: Beta(x, n - x + 1) at (1 - level)/2,
+    upper: Beta(x + 1, n - x) at (1 + level)/2; 0 and 1 at x = 0 and x = n).
+    The counts may be fractional (a share of `n_effective` states).
+
+    >>> [round(v, 4) for v in share_interval(2, 2)]
+    [0.1581, 1.0]
+    """
+    x, n = float(successes), float(trials)
+    if not (n > 0 and 0 <= x <= n):
+        raise ValueError(f"a share needs 0 <= successes <= trials, trials > 0: {x:g} of {n:g}")
+    tail = (1.0 - level) / 2.0
+    low = 0.0 if x == 0 else _beta_quantile(tail, x, n - x + 1)
+    high = 1.0 if x == n else _beta_quantile(1.0 - tail, x + 1, n - x)
+    return low, high
+
+
+def share_evidence(flags, rnds=None) -> dict:
+    """A share over states, JSON-ready: "share", "n", "n_effective" and the
+    Clopper-Pearson "interval" at n_effective states (the share of them)."""
+    data = along_cycle(np.asarray(flags, dtype=bool), rnds)
+    found = dependence(data)
+    p = share(data)
+    return {
+        "share": p,
+        "n": found.n,
+        "n_effective": round(found.n_effective, 1),
+        "interval": list(share_interval(p * found.n_effective, found.n_effective)),
+    }
+
+
+def _beta_quantile(q: float, a: float, b: float) -> float:
+    """The q quantile of Beta(a, b), by bisection on :func:`_beta_cdf`."""
+    low, high = 0.0, 1.0
+    for _ in range(100):
+        middle = (low + high) / 2
+        if _beta_cdf(middle, a, b) < q:
+            low = middle
+        else:
+            high = middle
+    return (low + high) / 2
+
+
+def _beta_cdf(x: float, a: float, b: float) -> float:
+    """The regularized incomplete beta function I_x(a, b), by its continued
+    fraction (Numerical Recipes' betai), on the side where it converges."""
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return 1.0
+    front = math.exp(
+        math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log1p(-x)
+    )
+    if x < (a + 1.0) / (a + b + 2.0):
+        return front * _beta_fraction(x, a, b) / a
+    return 1.0 - front * _beta_fraction(1.0 - x, b, a) / b
+
+
+def _beta_fraction(x: float, a: float, b: float) -> float:
+    """The continued fraction of I_x(a, b), by Lentz's method."""
+    tiny = 1e-300
+    c, d = 1.0, 1.0 / _nonzero(1.0 - (a + b) * x / (a + 1.0), tiny)
+    h = d
+    for m in range(1, 100_000):
+        for aa in (
+            m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m)),
+            -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1)),
+        ):
+            d = 1.0 / _nonzero(1.0 + aa * d, tiny)
+            c = _nonzero(1.0 + aa / c, tiny)
+            h *= d * c
+        if abs(d * c - 1.0) < 1e-15:
+            break
+    return h
+
+
+def _nonzero(v: float, tiny: float) -> float:
+    return tiny if abs(v) < tiny else v
