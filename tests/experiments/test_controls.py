@@ -67,3 +67,17 @@ def test_a_larger_stepsize_closes_the_gap_in_its_units():
     assert greedy_run(Config(), [(10, 0, -6)], (0, 0, 0), 2, stepsize=2).tolist() == [
         [6.0, 0.0, -2.0]
     ]
+
+
+def test_a_tie_goes_to_the_first_of_minus_one_zero_plus_one():
+    # half a unit from the goal, two moves are equally near: -1 before 0 before +1
+    got = greedy_run(Config(), [(0, 0, 0)], (0.5, -0.5, 0), 1)
+    assert got.tolist() == [[0.0, -1.0, 0.0]]
+
+
+def test_greedy_acceleration_carries_its_velocity():
+    # from 3: push (p 2, v -1), push onto the goal (p 0, v -2), brake (p -1,
+    # v -1), brake (p -1, v 0); a velocity dropped each step would go 2, 1, 0, 0
+    config = Config(actuator="acceleration")
+    path = [greedy_run(config, [(3, 0, 0)], (0, 0, 0), n)[0][0] for n in (1, 2, 3, 4)]
+    assert path == [2.0, 0.0, -1.0, -1.0]

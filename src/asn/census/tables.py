@@ -30,7 +30,7 @@ def format_census(summary: dict, wide: bool = False) -> str:
     s = summary["session"]
     runs = summary["runs"]
     lines = _prose(
-        f"ASN census: {runs:,} RND state{'s' if runs != 1 else ''}, "
+        f"ASN census: {runs:,} RND state{'s' if runs != 1 else ''}{_effective(summary)}, "
         f"C {s['c']}, STD {s['std']}, {s['learn_steps'][-1]:,} learning steps "
         f"from {position(s['start'])}; distance: Euclidean, to the goal 0 0 0 "
         "(square root of the exact payoff)"
@@ -44,6 +44,12 @@ def format_census(summary: dict, wide: bool = False) -> str:
     if summary["frozen"] and "appendix_a_end" in summary["frozen"][0]:
         lines += [""] + _narrow_appendix_lines(summary)
     return "\n".join(lines) + "\n"
+
+
+def _effective(summary: dict) -> str:
+    """ " (N effective)" where the summary has the states' n_effective."""
+    found = summary.get("n_effective")
+    return "" if found is None else f" ({found['n_effective']:,.0f} effective)"
 
 
 def _prose(text: str) -> list[str]:
@@ -105,7 +111,7 @@ def _wide_census(summary: dict) -> str:
     s = summary["session"]
     runs = summary["runs"]
     lines = [
-        f"ASN census: {runs:,} RND state{'s' if runs != 1 else ''}, "
+        f"ASN census: {runs:,} RND state{'s' if runs != 1 else ''}{_effective(summary)}, "
         f"C {s['c']}, STD {s['std']}, {s['learn_steps'][-1]:,} learning steps "
         f"from {position(s['start'])}",
         "distance: Euclidean, to the goal 0 0 0 (square root of the exact payoff)",

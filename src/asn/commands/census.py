@@ -1,7 +1,8 @@
 """`asn census [...]`: Appendix A's session from every RND state, as a table or JSON.
 
 Over :func:`asn.census.census`, :func:`asn.census.summarize` and
-:func:`asn.census.format_census`.
+:func:`asn.census.format_census`, with the states' effective number
+(:func:`effective_states`).
 """
 
 from __future__ import annotations
@@ -9,10 +10,13 @@ from __future__ import annotations
 import argparse
 from collections.abc import Sequence
 
+import numpy as np
+
 from asn.census import APPENDIX_A, census, format_census, summarize
 from asn.commands.arguments import cell, states_from
 from asn.commands.jobs import add_job_arguments, run_job
 from asn.commands.parser import Parser
+from asn.experiments.measures import dependence
 
 
 def parser() -> argparse.ArgumentParser:
@@ -55,6 +59,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             progress=progress,
         )
         summary = summarize(result, session)
+        summary["n_effective"] = effective_states(result)
         if args.runs:
             summary["per_run"] = per_run(result)
         return summary, format_census(summary, wide=args.wide)
@@ -69,4 +74,17 @@ def per_run(result: dict) -> dict:
         "payoff": result["payoff"].tolist(),
         "frozen_end": result["frozen_end"].tolist(),
         "frozen_period": result["frozen_period"].tolist(),
+    }
+
+
+def effective_states(result: dict) -> dict:
+    """How many of the census's states are effectively independent: the
+    n_effective of the distance after the last learning checkpoint along
+    RND's cycle (:func:`asn.experiments.measures.dependence`)."""
+    found = dependence(np.sqrt(result["payoff"][-1]), result["rnd"])
+    return {
+        "learn_steps": int(result["learn_steps"][-1]),
+        "n": found.n,
+        "n_effective": round(found.n_effective, 1),
+        "lags": found.lags,
     }
