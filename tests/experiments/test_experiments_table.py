@@ -735,22 +735,26 @@ def test_goal_table():
 def _short_row():
     return {
         **_row(),
-        "frozen_distance": {"median": 3.1649, "interval": [2.8312, 13.6]},
+        "frozen_distance": {"median": 3.1649, "interval": [2.8312, 13.6], "n_effective": 565.5},
         "frozen_within_1_interval": [0.0, 0.125],
         "bound": {"frozen_distance": 0.0},
     }
 
 
-SHORT_HEADER = "  d@2000 frozen d     95% interval bound  d<=1  stop"
-SHORT_ROW = "   14.24     3.16    [2.83, 13.60]   0.0    3%    0%"
-WIDE_TAIL = "  frozen 95% interval  d<=1 95% interval  bound"
-WIDE_ROW_TAIL = "        [2.83, 13.60]          [0%, 12%]    0.0"
+SHORT_HEADER = "  d@2000 frozen d     95% interval  n_eff bound  d<=1  stop"
+SHORT_ROW = "   14.24     3.16    [2.83, 13.60]    566   0.0    3%    0%"
+WIDE_TAIL = "  frozen 95% interval  n_eff  d<=1 95% interval  bound"
+WIDE_ROW_TAIL = "        [2.83, 13.60]    566          [0%, 12%]    0.0"
 
 
 def test_the_short_and_the_wide_columns():
     assert common.short_header((1000, 2000)) == SHORT_HEADER
     assert common.short_columns(_short_row(), (1000, 2000)) == SHORT_ROW
-    assert len(SHORT_ROW) == len(SHORT_HEADER) == 52
+    assert len(SHORT_ROW) == len(SHORT_HEADER) == 59
+    assert common.short_columns(
+        {**_short_row(), "frozen_distance": {"median": 3.1649, "interval": [2.8312, 13.6]}},
+        (1000, 2000),
+    ) == SHORT_ROW.replace("    566", "      -")
     assert common.figure_header((1000, 2000), True) == HEADER + WIDE_TAIL
     got = common.figure_columns(_short_row(), (1000, 2000))
     assert (

@@ -419,7 +419,11 @@ def figure_header(checkpoints: Sequence[int], intervals: bool = False) -> str:
         "".join(f"{'d@' + str(n):>8}" for n in checkpoints)
         + f"{'frozen d':>10}{'d<=1':>7}{'stopped':>9}{'oscill':>8}{'cycle':>7}"
         f"{'unsett':>8}"
-        + (f"{'frozen 95% interval':>21}{'d<=1 95% interval':>19}{'bound':>7}" if intervals else "")
+        + (
+            f"{'frozen 95% interval':>21}{'n_eff':>7}{'d<=1 95% interval':>19}{'bound':>7}"
+            if intervals
+            else ""
+        )
     )
 
 
@@ -441,6 +445,7 @@ def _interval_columns(row: dict) -> str:
     share = [f"{v:.0%}" for v in row["frozen_within_1_interval"]]
     return (
         f"{interval_text(*row['frozen_distance']['interval']):>21}"
+        f"{effective_text(row['frozen_distance']):>7}"
         f"{'[' + ', '.join(share) + ']':>19}{row['bound']['frozen_distance']:>7.1f}"
     )
 
@@ -484,21 +489,23 @@ def _by_arithmetic(rows: Sequence[dict], key: str) -> list[tuple[str, list[dict]
 
 def short_header(checkpoints: Sequence[int]) -> str:
     """The columns of :func:`short_columns`: the last checkpoint's median,
-    the frozen median, its 95% interval, the perfect controller's bound,
-    the share within 1 and the share stopped."""
+    the frozen median, its 95% interval, the states it counts as
+    independent (n_effective), the perfect controller's bound, the share
+    within 1 and the share stopped."""
     return (
-        f"{'d@' + str(checkpoints[-1]):>8}{'frozen d':>9}{'95% interval':>17}"
+        f"{'d@' + str(checkpoints[-1]):>8}{'frozen d':>9}{'95% interval':>17}{'n_eff':>7}"
         f"{'bound':>6}{'d<=1':>6}{'stop':>6}"
     )
 
 
 def short_columns(row: dict, checkpoints: Sequence[int]) -> str:
-    """One row's figures under :func:`short_header` (52 columns)."""
+    """One row's figures under :func:`short_header` (59 columns)."""
     frozen = row["frozen_distance"]
     low, high = frozen["interval"]
     return (
         f"{row['distance'][str(checkpoints[-1])]['median']:>8.2f}{frozen['median']:>9.2f}"
-        f" {interval_text(low, high):>16}{row['bound']['frozen_distance']:>6.1f}"
+        f" {interval_text(low, high):>16}{effective_text(frozen):>7}"
+        f"{row['bound']['frozen_distance']:>6.1f}"
         f"{row['frozen_within_1']:>6.0%}{row['frozen']['stopped']:>6.0%}"
     )
 
@@ -520,6 +527,16 @@ def p_text(p: float) -> str:
     ('p = 0.031', 'p < 1e-300', 'p = 1')
     """
     return "p < 1e-300" if p < 1e-300 else f"p = {p:.2g}"
+
+
+def effective_text(figure: dict) -> str:
+    """A figure's n_effective as printed: whole states, "-" where it has none.
+
+    >>> effective_text({"n_effective": 565.5}), effective_text({})
+    ('566', '-')
+    """
+    found = figure.get("n_effective")
+    return "-" if found is None else f"{found:,.0f}"
 
 
 def interval_text(low: float, high: float) -> str:
