@@ -852,6 +852,18 @@ def test_arithmetic_table():
     )
     del paired["learned_sign_test_p"]
     assert arithmetic.format_table(document).endswith("median difference -0.12\n")
+    # the paired effect, where measured, leads
+    paired["learned"] = {
+        "difference": -0.2,
+        "interval": [-0.3, -0.1],
+        "n": 16384,
+        "n_effective": 566,
+    }
+    assert arithmetic.format_table(document) == table + (
+        "float - fixed, mean d@2000: -0.20 [-0.30, -0.10] (16,384 states, 566 effective);\n"
+        "state by state after 2,000 steps: float closer 50%, farther 25%, level 25%;\n"
+        "median difference -0.12\n"
+    )
 
 
 def test_goal_progress_counts_every_network_s_machine_steps():

@@ -18,6 +18,7 @@ from asn.core.config import ARITHMETICS, Config
 from asn.experiments.common import (
     arithmetic_difference,
     curve_figures,
+    effect_text,
     figure_table,
     p_text,
     session_figures,
@@ -26,7 +27,7 @@ from asn.experiments.common import (
     summary,
     wrapped,
 )
-from asn.experiments.measures import paired_sign_test
+from asn.experiments.measures import paired_difference, paired_sign_test
 
 __all__ = ["run", "format_table", "CURVE_EVERY", "SESSION"]
 
@@ -70,6 +71,9 @@ def paired(fixed: dict, floating: dict) -> dict:
         "level": float((d == 0).mean()),
         "frozen_difference": summary(frozen),
         "learned_sign_test_p": learned_p,
+        "learned": paired_difference(
+            floating["distance"][-1], fixed["distance"][-1], fixed.get("rnd")
+        ),
         "frozen": arithmetic_difference(fixed, floating),
     }
 
@@ -84,7 +88,9 @@ def format_table(document: dict, wide: bool = False) -> str:
     table = figure_table(document, title, "arithmetic", "arithmetic", 12, wide)
     p = document["paired"]
     steps = document["session"]["learn_steps"]
-    told = (
+    effect = p.get("learned")
+    lead = "" if effect is None else f"float - fixed, mean d@{steps[-1]}: {effect_text(effect)}; "
+    told = lead + (
         f"state by state after {steps[-1]:,} steps: float closer "
         f"{p['float_closer']:.0%}, farther {p['float_farther']:.0%}, level "
         f"{p['level']:.0%}; median difference "

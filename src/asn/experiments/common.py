@@ -529,6 +529,22 @@ def p_text(p: float) -> str:
     return "p < 1e-300" if p < 1e-300 else f"p = {p:.2g}"
 
 
+def effect_text(effect: dict) -> str:
+    """A paired difference (:func:`asn.experiments.measures.paired_difference`)
+    as the text leads with it: the effect, its interval, the states and how
+    many count as independent.
+
+    >>> effect_text({"difference": -0.27, "interval": [-0.34, -0.2], "n": 1024,
+    ...              "n_effective": 758.0})
+    '-0.27 [-0.34, -0.20] (1,024 states, 758 effective)'
+    """
+    low, high = effect["interval"]
+    return (
+        f"{effect['difference']:+.2f} {interval_text(low, high)} "
+        f"({effect['n']:,} states, {effect['n_effective']:,.0f} effective)"
+    )
+
+
 def effective_text(figure: dict) -> str:
     """A figure's n_effective as printed: whole states, "-" where it has none.
 
