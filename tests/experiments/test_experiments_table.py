@@ -676,7 +676,16 @@ def test_goal_row_by_hand():
     d = result["distance"]
     assert goal._row("x", result) == {
         "network": "x",
-        "distance": {"q25": 4.0, "median": 5.5, "q75": 7.5, "mean": 6.0, "interval": [3.0, 9.0]},
+        "distance": {
+            "q25": 4.0,
+            "median": 5.5,
+            "q75": 7.5,
+            "mean": 6.0,
+            "n": 2,
+            "n_effective": 2.0,
+            "block": 1,
+            "interval": [3.0, 9.0],
+        },
         "within_5": 0.5,
         "within_5_interval": list(bootstrap_interval(d <= 5, np.mean)),
         "closer": 0.5,

@@ -44,8 +44,15 @@ import numpy as np
 
 from asn.census import APPENDIX_A
 from asn.core.config import ARITHMETICS, Config
-from asn.experiments.common import curve_figures, figure_table, session_figures, sessions, states
-from asn.experiments.measures import bootstrap_interval, paired_sign_test, perfect_bound
+from asn.experiments.common import (
+    curve_figures,
+    figure_table,
+    interval,
+    session_figures,
+    sessions,
+    states,
+)
+from asn.experiments.measures import paired_sign_test, perfect_bound
 
 __all__ = [
     "run",
@@ -151,20 +158,15 @@ def _row(name: str, kind: str, by_name: dict) -> dict:
         return row
     last = result["distance"][-1]
     frozen = result["frozen_distance"]
+    rnds = result.get("rnd")
     row["interval"] = {
-        "distance": bootstrap_interval(last),
-        "frozen_distance": _frozen_interval(frozen),
+        "distance": interval(last, rnds=rnds),
+        "frozen_distance": interval(frozen, rnds=rnds),
     }
     baseline = by_name[(BASELINE, kind)]
     if name != BASELINE and baseline is not None:
         row["p_vs_baseline"] = paired_sign_test(last, baseline["distance"][-1])
     return row
-
-
-def _frozen_interval(frozen: np.ndarray) -> tuple[float, float]:
-    """The median frozen distance's interval, resampling the states (columns)."""
-    columns = np.arange(frozen.shape[1])
-    return bootstrap_interval(columns, lambda pick: float(np.median(frozen[:, pick.astype(int)])))
 
 
 def format_table(document: dict, wide: bool = False) -> str:

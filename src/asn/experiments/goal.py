@@ -65,7 +65,7 @@ from asn.experiments.common import (
     summary,
     wrapped,
 )
-from asn.experiments.measures import paired_sign_test, perfect_bound
+from asn.experiments.measures import evidence, paired_sign_test, perfect_bound
 
 __all__ = [
     "run",
@@ -258,13 +258,14 @@ def _row(name: str, result: dict) -> dict:
     d = result["distance"]
     within = d <= 5
     closer = d < result["start_distance"]
+    rnds = result.get("rnd")
     return {
         "network": name,
-        "distance": summary(d) | {"interval": interval(d)},
+        "distance": summary(d) | evidence(d, rnds),
         "within_5": float(within.mean()),
-        "within_5_interval": interval(within, np.mean),
+        "within_5_interval": interval(within, np.mean, rnds),
         "closer": float(closer.mean()),
-        "closer_interval": interval(closer, np.mean),
+        "closer_interval": interval(closer, np.mean, rnds),
         "frozen": outcomes(result["period"]),
     }
 
