@@ -48,6 +48,10 @@ def test_the_states_are_ordered_along_the_cycle_not_by_value():
     assert autocorrelation(values, states)[1] == pytest.approx(autocorrelation(np.arange(8.0))[1])
     with pytest.raises(ValueError, match="one RND state per value: 7 states, 8 values"):
         along_cycle(values, states[:7])
+    runs = np.stack([values, 2 * values])  # two runs a state, states on the last axis
+    assert along_cycle(runs, states.tolist()).tolist() == [list(range(8)), list(range(0, 16, 2))]
+    with pytest.raises(ValueError, match="7 states, 8 values"):
+        along_cycle(runs, states[:7].tolist())
 
 
 def test_a_smooth_sample_has_few_effective_states_and_noise_has_all():
