@@ -32,7 +32,14 @@ def test_the_autocorrelation_by_hand():
     # x - mean = (-3, -1, 1, 3): c_0 = 20, c_1 = 3 - 1 + 3 - 9 = -4, c_2 = -3 - 3 - 3 - 3
     assert autocorrelation([0, 2, 4, 6]) == pytest.approx([1.0, -0.2, -0.6])
     assert autocorrelation([0, 2, 4, 6], lags=1) == pytest.approx([1.0, -0.2])
+    assert autocorrelation([0, 2, 4, 6], lags=10) == pytest.approx([1.0, -0.2, -0.6, -0.2])
+    assert len(autocorrelation(np.arange(9.0))) == 5  # lags to n // 2 by default
+    for nothing in ([], np.zeros((2, 0))):
+        with pytest.raises(ValueError, match="at least one state"):
+            dependence(nothing)
     assert autocorrelation([5, 5, 5]).tolist() == [1.0, 0.0]
+    assert autocorrelation([5, 5, 5], lags=10).tolist() == [1.0, 0.0, 0.0]
+    assert autocorrelation([0.1] * 7).tolist() == [1.0, 0.0, 0.0, 0.0]
 
 
 def test_a_state_s_outcome_is_its_runs_mean():

@@ -230,14 +230,16 @@ def autocorrelation(values, rnds=None, lags: int | None = None) -> np.ndarray:
     [1.0, -1.0, 1.0]
     """
     x = along_cycle(values, rnds)
+    if x.size == 0:
+        raise ValueError("a correlation needs at least one state")
     x = x.reshape(-1, x.shape[-1]).mean(axis=0)
     n = x.size
-    lags = n // 2 if lags is None else min(int(lags), n - 1)
+    lags = n // 2 if lags is None else int(lags)  # at most n - 1: the slice stops there
+    if x.max() == x.min():
+        return np.eye(1, min(lags, n - 1) + 1)[0]
     d = x - x.mean()
     power = np.abs(np.fft.rfft(d)) ** 2
     c = np.fft.irfft(power, n)[: lags + 1]
-    if c[0] <= 1e-12 * max(1.0, float(np.abs(x).max()) ** 2 * n):
-        return np.eye(1, lags + 1).reshape(-1)
     return c / c[0]
 
 
