@@ -11,6 +11,7 @@ from asn.census import learn
 from asn.census.states import cycle_position, cycle_states, spread_states
 from asn.experiments.common import CONFIG_1982, distance, make_batch
 from asn.experiments.measures import (
+    Dependence,
     along_cycle,
     autocorrelation,
     block_interval,
@@ -68,7 +69,28 @@ def test_a_smooth_sample_has_few_effective_states_and_noise_has_all():
     noise = np.random.default_rng(1).standard_normal(4000)
     found = dependence(noise)
     assert found.n_effective > 0.85 * 4000 and found.block <= 15
-    assert dependence(np.tile([1.0, -1.0], 50)).n_effective == 100  # never above n
+    alternating = dependence(np.tile([1.0, -1.0], 50))  # rho_1 = -1: no pair positive
+    assert (alternating.lags, alternating.block, alternating.n_effective) == (0, 1, 100)
+    # a constant: pairs 1, 0, ...: the sequence stops at the first zero
+    assert dependence([5.0] * 40) == Dependence(40, 1, 1.0, 40.0, 3, 1.0)
+
+
+def test_the_block_is_at_most_a_quarter_of_the_states():
+    wave = np.sin(np.linspace(0, 2 * np.pi, 40, endpoint=False))
+    found = dependence(wave)
+    assert found.lags >= 5 and found.block == 10
+
+
+def test_the_widening_by_hand():
+    x = np.random.default_rng(12).standard_normal(3000)
+    x = np.convolve(x, np.ones(4), mode="same")
+    found = dependence(x)
+    rho = autocorrelation(x)
+    k = np.arange(1, found.lags + 1)
+    assert found.block > found.lags
+    cut = 1 + 2 * ((1 - k / found.block) * rho[k]).sum()
+    assert found.widen == pytest.approx(np.sqrt(found.tau / cut))
+    assert found.widen > 1.05
 
 
 def test_n_effective_is_n_over_tau_with_geyer_s_truncation():
