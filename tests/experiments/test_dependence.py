@@ -286,3 +286,14 @@ def test_states_far_apart_on_the_cycle_are_nearly_independent():
     rnds = cycle_states(128)  # 512 draws apart: 21 steps of the session
     d = _learned_distance(rnds, 2000)
     assert dependence(d, rnds).n_effective > 0.7 * 128
+
+
+def test_the_experiments_interval_takes_the_block_bootstrap_with_states():
+    from asn.experiments.common import interval
+
+    states = cycle_states(64)
+    x = np.random.default_rng(13).standard_normal(64)
+    assert interval(x) == list(bootstrap_interval(x))
+    assert interval(x, np.mean, states) == evidence(x, states, np.mean)["interval"]
+    ordered = along_cycle(x, states)
+    assert interval(x, rnds=states) == list(block_interval(ordered))
