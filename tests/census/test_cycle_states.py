@@ -43,7 +43,12 @@ def test_at_a_power_of_two_the_cycle_and_the_values_give_the_same_states():
     # is one residue class mod 2^k: the states spread evenly in value
     for count in (4, 256, 16384):
         assert cycle_states(count).tolist() == spread_states(count).tolist()
-    assert cycle_states(100).tolist() != spread_states(100).tolist()
+    # other counts spread in value put some states next to each other on the cycle
+    def nearest(states):
+        return int(np.diff(np.sort(cycle_position(states))).min())
+
+    assert (nearest(spread_states(1000)), nearest(cycle_states(1000))) == (1, 65)
+    assert (nearest(spread_states(100)), nearest(cycle_states(100))) == (16, 655)
 
 
 def test_small_counts_are_far_apart_on_the_cycle():
