@@ -71,6 +71,9 @@ def test_a_smooth_sample_has_few_effective_states_and_noise_has_all():
     assert found.n_effective > 0.85 * 4000 and found.block <= 15
     alternating = dependence(np.tile([1.0, -1.0], 50))  # rho_1 = -1: no pair positive
     assert (alternating.lags, alternating.block, alternating.n_effective) == (0, 1, 100)
+    # three states: rho = 1, -1/2 (the only pair, 1/2, positive): lag 1 summed
+    three = dependence([1.0, 2.0, 4.0])
+    assert (three.lags, three.tau, three.block) == (1, 1.0, 1)
     # a constant: pairs 1, 0, ...: the sequence stops at the first zero
     assert dependence([5.0] * 40) == Dependence(40, 1, 1.0, 40.0, 3, 1.0)
 
