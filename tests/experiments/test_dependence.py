@@ -120,6 +120,8 @@ def test_block_rows_are_runs_of_neighbours_round_the_cycle():
     assert (steps[:, [0, 1, 2, 4, 5, 6, 8]] == 1).all()
     assert block_rows(4, 4, 1, seed=0).tolist() == [[3, 0, 1, 2]]
     assert block_rows(5, 9, 2).shape == (2, 5)  # a block no longer than the states
+    assert block_rows(5, 0, 3).tolist() == block_rows(5, 1, 3).tolist()  # at least one state
+    assert block_rows(10, 3, 4).tolist() == block_rows(10, 3, 4, seed=1982).tolist()
     with pytest.raises(ValueError, match="resamples must be at least 1, not 0"):
         block_rows(5, 1, 0)
 
