@@ -1058,3 +1058,23 @@ def test_medians_apart_with_no_paired_difference_do_not_differ():
     got = common.arithmetic_difference(_frozen(fixed), _frozen(floating))
     assert got["sign_test_p"] == 1.0 and got["interval"] == [0.0, 0.0]
     assert got["differ"] is False
+
+
+def test_the_arithmetic_s_paired_effect_of_float_against_fixed():
+    from asn.census.states import cycle_states
+
+    rnds = cycle_states(4)
+    fixed = {
+        "rnd": rnds,
+        "distance": np.array([[9.0] * 4, [3.0, 4.0, 5.0, 6.0]]),
+        "frozen_distance": np.array([[2.0, 2.0, 2.0, 2.0]]),
+    }
+    floating = {
+        "rnd": rnds,
+        "distance": np.array([[9.0] * 4, [1.0, 1.0, 1.0, 1.0]]),
+        "frozen_distance": np.array([[1.0, 1.0, 1.0, 1.0]]),
+    }
+    got = arithmetic.paired(fixed, floating)["learned"]
+    assert got["difference"] == -3.5 and got["differ"] is True  # float - fixed after learning
+    assert (got["n"], got["n_effective"]) == (4, 4.0)
+    assert arithmetic.paired(fixed, floating)["frozen"]["difference"] == 1.0  # fixed - float
