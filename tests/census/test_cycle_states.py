@@ -43,6 +43,7 @@ def test_at_a_power_of_two_the_cycle_and_the_values_give_the_same_states():
     # is one residue class mod 2^k: the states spread evenly in value
     for count in (4, 256, 16384):
         assert cycle_states(count).tolist() == spread_states(count).tolist()
+
     # other counts spread in value put some states next to each other on the cycle
     def nearest(states):
         return int(np.diff(np.sort(cycle_position(states))).min())
