@@ -144,6 +144,15 @@ def test_the_block_interval_is_wider_where_neighbours_agree():
         block_interval([])
 
 
+def test_a_state_s_runs_are_resampled_together_in_blocks():
+    x = np.random.default_rng(14).standard_normal((2, 80))
+    # the median of all 160 values, each resample 80 states with both their runs
+    got = block_interval(x, None, np.median, block=4)
+    rows = block_rows(80, 4, 2000)
+    medians = [np.median(x[:, row]) for row in rows]
+    assert got == pytest.approx(tuple(np.quantile(medians, [0.025, 0.975])))
+
+
 def test_the_measured_block_widens_about_the_estimate():
     x = np.random.default_rng(6).standard_normal(2000)
     x = np.convolve(x, np.ones(5), mode="same")
@@ -157,9 +166,10 @@ def test_the_measured_block_widens_about_the_estimate():
 
 
 def test_evidence_gives_n_n_effective_block_and_interval():
-    x = np.random.default_rng(7).standard_normal(600)
+    x = np.convolve(np.random.default_rng(7).standard_normal(600), np.ones(3), mode="same")
     got = evidence(x)
     found = dependence(x)
+    assert found.n_effective % 1 and got["n_effective"] != round(found.n_effective)
     assert got == {
         "n": 600,
         "n_effective": round(found.n_effective, 1),
@@ -187,6 +197,10 @@ def test_the_paired_difference_resamples_the_same_states_for_both():
     base = np.random.default_rng(8).standard_normal(400) * 10
     got = paired_difference(base + 0.3, base)
     assert got["difference"] == pytest.approx(0.3) and got["differ"] is True
+    smooth = np.convolve(base, np.ones(3), mode="same")
+    found = paired_difference(smooth, base)
+    assert found["n_effective"] == round(dependence(smooth - base).n_effective, 1)
+    assert found["n_effective"] % 1 and found["block"] == dependence(smooth - base).block
     assert got["interval"][1] - got["interval"][0] < 1e-9 + 0.0
     noisy = base + np.random.default_rng(9).standard_normal(400)
     assert paired_difference(noisy, base)["differ"] is False
