@@ -316,3 +316,14 @@ def test_the_experiments_interval_takes_the_block_bootstrap_with_states():
     assert interval(x, np.mean, states) == evidence(x, states, np.mean)["interval"]
     ordered = along_cycle(x, states)
     assert interval(x, rnds=states) == list(block_interval(ordered))
+
+
+def test_the_paired_difference_orders_the_states_along_the_cycle():
+    states = cycle_states(64)
+    order = np.argsort(cycle_position(states))
+    rng = np.random.default_rng(15)
+    a, b = rng.standard_normal((2, 64)), rng.standard_normal((2, 64))  # two runs a state
+    got = paired_difference(a, b, states)
+    assert got == paired_difference(a[:, order], b[:, order], seed=1982)
+    assert got["n"] == 64 and got["difference"] == pytest.approx(a.mean() - b.mean())
+    assert got["interval"] != paired_difference(a, b)["interval"]  # in value order
