@@ -197,6 +197,7 @@ def test_the_paired_difference_resamples_the_same_states_for_both():
     base = np.random.default_rng(8).standard_normal(400) * 10
     got = paired_difference(base + 0.3, base)
     assert got["difference"] == pytest.approx(0.3) and got["differ"] is True
+    assert paired_difference(base, base + 0.3)["differ"] is True  # a small effect below 0
     smooth = np.convolve(base, np.ones(3), mode="same")
     found = paired_difference(smooth, base)
     assert found["n_effective"] == round(dependence(smooth - base).n_effective, 1)
