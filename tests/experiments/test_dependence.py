@@ -283,6 +283,10 @@ def test_a_share_over_states_at_n_effective():
         share_interval(flags.mean() * found.n_effective, found.n_effective)
     )
     runs = np.repeat(flags[None], 2, axis=0)  # two runs a state, alike
+    smooth = np.convolve(flags, np.ones(3), mode="same") > 1
+    found = dependence(smooth)
+    assert found.n_effective % 1
+    assert share_evidence(smooth)["n_effective"] == round(found.n_effective, 1)
     assert share_evidence(runs)["n"] == 400
 
 

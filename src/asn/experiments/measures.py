@@ -454,11 +454,8 @@ def _beta_quantile(q: float, a: float, b: float) -> float:
 
 def _beta_cdf(x: float, a: float, b: float) -> float:
     """The regularized incomplete beta function I_x(a, b), by its continued
-    fraction (Numerical Recipes' betai), on the side where it converges."""
-    if x <= 0.0:
-        return 0.0
-    if x >= 1.0:
-        return 1.0
+    fraction (Numerical Recipes' betai), on the side where it converges;
+    0 < x < 1 (the bisection never asks for an end)."""
     front = math.exp(
         math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log1p(-x)
     )
