@@ -12,7 +12,7 @@ from asn import Machine
 from asn.census import FROZEN_STARTS, TAIL, Session
 from asn.core.config import Config
 from asn.experiments import actuator, arithmetic, common, goal, representation
-from asn.experiments.measures import bootstrap_interval
+from asn.experiments.measures import bootstrap_interval, share_interval
 
 SHORT = Session(learn_steps=(20, 40), frozen_steps=10, frozen_starts=FROZEN_STARTS[:2])
 STATES = [45974, 7]
@@ -232,6 +232,10 @@ def _result(distances, frozen, periods):
     }
 
 
+# three states, too few to measure a correlation: each its own block
+EVIDENCE_3 = {"n": 3, "n_effective": 3.0, "block": 1}
+
+
 def test_session_figures_by_hand():
     session = Session(learn_steps=(5, 10), frozen_steps=8)
     frozen = [[0, 1, 2], [3, 0.5, 9]]
@@ -240,18 +244,35 @@ def test_session_figures_by_hand():
     assert got == {
         "built": True,
         "distance": {
-            "5": {"q25": 3.0, "median": 4.0, "q75": 5.0, "mean": 4.0, "interval": [2.0, 6.0]},
-            "10": {"q25": 1.5, "median": 2.0, "q75": 2.5, "mean": 2.0, "interval": [1.0, 3.0]},
+            "5": {
+                "q25": 3.0,
+                "median": 4.0,
+                "q75": 5.0,
+                "mean": 4.0,
+                **EVIDENCE_3,
+                "interval": [2.0, 6.0],
+            },
+            "10": {
+                "q25": 1.5,
+                "median": 2.0,
+                "q75": 2.5,
+                "mean": 2.0,
+                **EVIDENCE_3,
+                "interval": [1.0, 3.0],
+            },
         },
         "frozen_distance": {
             "q25": 0.625,
             "median": 1.5,
             "q75": 2.75,
             "mean": 15.5 / 6,
-            "interval": list(bootstrap_interval(frozen)),
+            **EVIDENCE_3,
+            "interval": list(bootstrap_interval(frozen)),  # block 1: the iid bootstrap
         },
         "frozen_within_1": 0.5,  # 0, 1, 0.5 of six
-        "frozen_within_1_interval": list(bootstrap_interval(np.array(frozen) <= 1, np.mean)),
+        # Clopper-Pearson at 3 effective states, 1.5 of them within 1
+        "frozen_within_1_interval": list(share_interval(1.5, 3)),
+        "frozen_within_1_n_effective": 3.0,
         "frozen": {"stopped": 2 / 6, "oscillating": 2 / 6, "cycle": 1 / 6, "unsettled": 1 / 6},
         # from 10 10 10, 5 steps leave 5 a joint; the frozen starts' 8 steps
         # leave (2, 62, 47) from 10 70 -55, the median of the five
@@ -655,7 +676,16 @@ def test_goal_row_by_hand():
     d = result["distance"]
     assert goal._row("x", result) == {
         "network": "x",
-        "distance": {"q25": 4.0, "median": 5.5, "q75": 7.5, "mean": 6.0, "interval": [3.0, 9.0]},
+        "distance": {
+            "q25": 4.0,
+            "median": 5.5,
+            "q75": 7.5,
+            "mean": 6.0,
+            "n": 2,
+            "n_effective": 2.0,
+            "block": 1,
+            "interval": [3.0, 9.0],
+        },
         "within_5": 0.5,
         "within_5_interval": list(bootstrap_interval(d <= 5, np.mean)),
         "closer": 0.5,
@@ -714,22 +744,26 @@ def test_goal_table():
 def _short_row():
     return {
         **_row(),
-        "frozen_distance": {"median": 3.1649, "interval": [2.8312, 13.6]},
+        "frozen_distance": {"median": 3.1649, "interval": [2.8312, 13.6], "n_effective": 565.5},
         "frozen_within_1_interval": [0.0, 0.125],
         "bound": {"frozen_distance": 0.0},
     }
 
 
-SHORT_HEADER = "  d@2000 frozen d     95% interval bound  d<=1  stop"
-SHORT_ROW = "   14.24     3.16    [2.83, 13.60]   0.0    3%    0%"
-WIDE_TAIL = "  frozen 95% interval  d<=1 95% interval  bound"
-WIDE_ROW_TAIL = "        [2.83, 13.60]          [0%, 12%]    0.0"
+SHORT_HEADER = "  d@2000 frozen d     95% interval  n_eff bound  d<=1  stop"
+SHORT_ROW = "   14.24     3.16    [2.83, 13.60]    566   0.0    3%    0%"
+WIDE_TAIL = "  frozen 95% interval  n_eff  d<=1 95% interval  bound"
+WIDE_ROW_TAIL = "        [2.83, 13.60]    566          [0%, 12%]    0.0"
 
 
 def test_the_short_and_the_wide_columns():
     assert common.short_header((1000, 2000)) == SHORT_HEADER
     assert common.short_columns(_short_row(), (1000, 2000)) == SHORT_ROW
-    assert len(SHORT_ROW) == len(SHORT_HEADER) == 52
+    assert len(SHORT_ROW) == len(SHORT_HEADER) == 59
+    assert common.short_columns(
+        {**_short_row(), "frozen_distance": {"median": 3.1649, "interval": [2.8312, 13.6]}},
+        (1000, 2000),
+    ) == SHORT_ROW.replace("    566", "      -")
     assert common.figure_header((1000, 2000), True) == HEADER + WIDE_TAIL
     got = common.figure_columns(_short_row(), (1000, 2000))
     assert (
@@ -827,6 +861,18 @@ def test_arithmetic_table():
     )
     del paired["learned_sign_test_p"]
     assert arithmetic.format_table(document).endswith("median difference -0.12\n")
+    # the paired effect, where measured, leads
+    paired["learned"] = {
+        "difference": -0.2,
+        "interval": [-0.3, -0.1],
+        "n": 16384,
+        "n_effective": 566,
+    }
+    assert arithmetic.format_table(document) == table + (
+        "float - fixed, mean d@2000: -0.20 [-0.30, -0.10] (16,384 states, 566 effective);\n"
+        "state by state after 2,000 steps: float closer 50%, farther 25%, level 25%;\n"
+        "median difference -0.12\n"
+    )
 
 
 def test_goal_progress_counts_every_network_s_machine_steps():
@@ -986,25 +1032,49 @@ def _frozen(rows):
     return {"frozen_distance": np.array(rows, dtype=float)}
 
 
-# (fixed, float, p, apart, differ): one frozen run per state, six states
+# (fixed, float, p, difference, differ): one frozen run per state, six states
 DIFFERENCES = [
-    ([[1] * 6], [[2] * 6], 2 / 64, True, True),  # all six closer in fixed: p 1/32, apart
-    ([[1] * 6], [[1] * 6], 1.0, False, False),  # level
-    ([[1, 2, 3, 4, 5, 6]], [[2, 1, 4, 3, 6, 5]], 1.0, False, False),  # 3 up, 3 down
-    ([[1, 1, 1, 1, 1, 2]], [[1, 1, 1, 1, 1, 3]], 1.0, False, False),  # one signed pair
+    ([[1] * 6], [[2] * 6], 2 / 64, -1.0, True),  # all six 1 closer in fixed
+    ([[1] * 6], [[1] * 6], 1.0, 0.0, False),  # level
+    ([[1, 2, 3, 4, 5, 6]], [[2, 1, 4, 3, 6, 5]], 1.0, 0.0, False),  # 3 up, 3 down
+    ([[1, 1, 1, 1, 1, 2]], [[1, 1, 1, 1, 1, 3]], 1.0, -1 / 6, False),  # one signed pair
 ]
 
 
-@pytest.mark.parametrize("fixed, floating, p, apart, differ", DIFFERENCES)
-def test_arithmetic_difference_by_hand(fixed, floating, p, apart, differ):
+@pytest.mark.parametrize("fixed, floating, p, difference, differ", DIFFERENCES)
+def test_arithmetic_difference_by_hand(fixed, floating, p, difference, differ):
     got = common.arithmetic_difference(_frozen(fixed), _frozen(floating))
-    assert got == {"sign_test_p": pytest.approx(p), "intervals_separate": apart, "differ": differ}
+    assert got["sign_test_p"] == pytest.approx(p)
+    assert got["difference"] == pytest.approx(difference)
+    assert got["differ"] is differ
+    assert (got["n"], got["n_effective"]) == (6, 6.0)
 
 
-def test_a_difference_the_intervals_show_alone():
+def test_medians_apart_with_no_paired_difference_do_not_differ():
     # six states, two runs each: the per-state means tie (1.5 both ways), so
-    # the sign test sees nothing, but the medians' intervals are apart
+    # the paired difference is 0 in every state, though the medians' spreads differ
     fixed = [[1, 1, 1, 1, 1, 1], [2, 2, 2, 2, 2, 2]]
     floating = [[0, 0, 0, 0, 0, 0], [3, 3, 3, 3, 3, 3]]
     got = common.arithmetic_difference(_frozen(fixed), _frozen(floating))
-    assert got["sign_test_p"] == 1.0 and got["differ"] == got["intervals_separate"]
+    assert got["sign_test_p"] == 1.0 and got["interval"] == [0.0, 0.0]
+    assert got["differ"] is False
+
+
+def test_the_arithmetic_s_paired_effect_of_float_against_fixed():
+    from asn.census.states import cycle_states
+
+    rnds = cycle_states(4)
+    fixed = {
+        "rnd": rnds,
+        "distance": np.array([[9.0] * 4, [3.0, 4.0, 5.0, 6.0]]),
+        "frozen_distance": np.array([[2.0, 2.0, 2.0, 2.0]]),
+    }
+    floating = {
+        "rnd": rnds,
+        "distance": np.array([[9.0] * 4, [1.0, 1.0, 1.0, 1.0]]),
+        "frozen_distance": np.array([[1.0, 1.0, 1.0, 1.0]]),
+    }
+    got = arithmetic.paired(fixed, floating)["learned"]
+    assert got["difference"] == -3.5 and got["differ"] is True  # float - fixed after learning
+    assert (got["n"], got["n_effective"]) == (4, 4.0)
+    assert arithmetic.paired(fixed, floating)["frozen"]["difference"] == 1.0  # fixed - float

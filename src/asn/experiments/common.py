@@ -36,7 +36,14 @@ from asn.batch import Batch
 from asn.census import APPENDIX_A, Session, frozen_runs, learn, period
 from asn.census.runners import DEFAULT_CHUNK, Task, chunk_states, execute, run_task, states
 from asn.core.config import ARITHMETICS, Config
-from asn.experiments.measures import bootstrap_interval, paired_sign_test, perfect_bound, separated
+from asn.experiments.measures import (
+    bootstrap_interval,
+    evidence,
+    paired_difference,
+    paired_sign_test,
+    perfect_bound,
+    share_evidence,
+)
 
 __all__ = [
     "DEFAULT_CHUNK",
@@ -244,10 +251,14 @@ def outcomes(periods) -> dict[str, float]:
     }
 
 
-def interval(values, statistic=np.median) -> list[float]:
-    """The 95% bootstrap interval of `statistic` over the states (the last
-    axis of `values`), as a JSON list."""
-    return list(bootstrap_interval(values, statistic))
+def interval(values, statistic=np.median, rnds=None) -> list[float]:
+    """The 95% interval of `statistic` over the states (the last axis of
+    `values`), as a JSON list: with the states' `rnds`, the moving-block
+    bootstrap along RND's cycle (:func:`asn.experiments.measures.block_interval`);
+    without, the iid bootstrap of independent runs."""
+    if rnds is None:
+        return list(bootstrap_interval(values, statistic))
+    return evidence(values, rnds, statistic)["interval"]
 
 
 def session_bound(session: Session = APPENDIX_A, goal=(0, 0, 0)) -> dict:
@@ -269,33 +280,41 @@ def session_summary(result: dict, session: Session = APPENDIX_A, goal=(0, 0, 0))
     """The figures of one configuration's session: distance at each
     checkpoint, frozen distance and frozen outcomes (JSON-ready), each
     median and share with its 95% interval over the states, and the bound
-    for `goal`. Every configuration runs; "built" stays True so that readers
-    of earlier JSON files read these alike."""
+    for `goal`. Each median carries "n" (states), "n_effective" and the
+    "block" of its interval (:func:`asn.experiments.measures.evidence`,
+    the states in cycle order by their "rnd", as given without one); the
+    share within 1 has the Clopper-Pearson interval at n_effective states.
+    Every configuration runs; "built" stays True so that readers of earlier
+    JSON files read these alike."""
+    rnds = result.get("rnd")
     checkpoints = {
-        str(n): {**summary(result["distance"][i]), "interval": interval(result["distance"][i])}
+        str(n): {**summary(result["distance"][i]), **evidence(result["distance"][i], rnds)}
         for i, n in enumerate(session.learn_steps)
     }
-    frozen = result["frozen_distance"]
+    frozen = np.asarray(result["frozen_distance"])
+    within = share_evidence(frozen <= 1, rnds)
     return {
         "built": True,
         "distance": checkpoints,
-        "frozen_distance": {**summary(frozen), "interval": interval(frozen)},
+        "frozen_distance": {**summary(frozen), **evidence(frozen, rnds)},
         "frozen_within_1": float((frozen <= 1).mean()),
-        "frozen_within_1_interval": interval(frozen <= 1, np.mean),
+        "frozen_within_1_interval": within["interval"],
+        "frozen_within_1_n_effective": within["n_effective"],
         "frozen": outcomes(result["frozen_period"]),
         "bound": session_bound(session, goal),
     }
 
 
 def arithmetic_difference(fixed: dict, floating: dict) -> dict:
-    """Fixed point against float over the same states: each state's mean
-    frozen distance compared by the paired sign test, and whether the
-    medians' intervals separate."""
-    a = fixed["frozen_distance"].mean(axis=0)
-    b = floating["frozen_distance"].mean(axis=0)
-    p = paired_sign_test(a, b)
-    apart = separated(interval(fixed["frozen_distance"]), interval(floating["frozen_distance"]))
-    return {"sign_test_p": p, "intervals_separate": apart, "differ": bool(p < 0.05 or apart)}
+    """Fixed point against float over the same states, by each state's mean
+    frozen distance: the effect (the mean paired difference, fixed minus
+    float, with its paired block-bootstrap interval, "n" and "n_effective"),
+    "differ" where that interval excludes 0, and the paired sign test's p
+    (which counts the states as independent)."""
+    a = np.asarray(fixed["frozen_distance"]).mean(axis=0)
+    b = np.asarray(floating["frozen_distance"]).mean(axis=0)
+    effect = paired_difference(a, b, fixed.get("rnd"))
+    return {**effect, "sign_test_p": paired_sign_test(a, b)}
 
 
 def sessions(
@@ -359,7 +378,11 @@ def figure_header(checkpoints: Sequence[int], intervals: bool = False) -> str:
         "".join(f"{'d@' + str(n):>8}" for n in checkpoints)
         + f"{'frozen d':>10}{'d<=1':>7}{'stopped':>9}{'oscill':>8}{'cycle':>7}"
         f"{'unsett':>8}"
-        + (f"{'frozen 95% interval':>21}{'d<=1 95% interval':>19}{'bound':>7}" if intervals else "")
+        + (
+            f"{'frozen 95% interval':>21}{'n_eff':>7}{'d<=1 95% interval':>19}{'bound':>7}"
+            if intervals
+            else ""
+        )
     )
 
 
@@ -381,6 +404,7 @@ def _interval_columns(row: dict) -> str:
     share = [f"{v:.0%}" for v in row["frozen_within_1_interval"]]
     return (
         f"{interval_text(*row['frozen_distance']['interval']):>21}"
+        f"{effective_text(row['frozen_distance']):>7}"
         f"{'[' + ', '.join(share) + ']':>19}{row['bound']['frozen_distance']:>7.1f}"
     )
 
@@ -424,21 +448,23 @@ def _by_arithmetic(rows: Sequence[dict], key: str) -> list[tuple[str, list[dict]
 
 def short_header(checkpoints: Sequence[int]) -> str:
     """The columns of :func:`short_columns`: the last checkpoint's median,
-    the frozen median, its 95% interval, the perfect controller's bound,
-    the share within 1 and the share stopped."""
+    the frozen median, its 95% interval, the states it counts as
+    independent (n_effective), the perfect controller's bound, the share
+    within 1 and the share stopped."""
     return (
-        f"{'d@' + str(checkpoints[-1]):>8}{'frozen d':>9}{'95% interval':>17}"
+        f"{'d@' + str(checkpoints[-1]):>8}{'frozen d':>9}{'95% interval':>17}{'n_eff':>7}"
         f"{'bound':>6}{'d<=1':>6}{'stop':>6}"
     )
 
 
 def short_columns(row: dict, checkpoints: Sequence[int]) -> str:
-    """One row's figures under :func:`short_header` (52 columns)."""
+    """One row's figures under :func:`short_header` (59 columns)."""
     frozen = row["frozen_distance"]
     low, high = frozen["interval"]
     return (
         f"{row['distance'][str(checkpoints[-1])]['median']:>8.2f}{frozen['median']:>9.2f}"
-        f" {interval_text(low, high):>16}{row['bound']['frozen_distance']:>6.1f}"
+        f" {interval_text(low, high):>16}{effective_text(frozen):>7}"
+        f"{row['bound']['frozen_distance']:>6.1f}"
         f"{row['frozen_within_1']:>6.0%}{row['frozen']['stopped']:>6.0%}"
     )
 
@@ -460,6 +486,32 @@ def p_text(p: float) -> str:
     ('p = 0.031', 'p < 1e-300', 'p = 1')
     """
     return "p < 1e-300" if p < 1e-300 else f"p = {p:.2g}"
+
+
+def effect_text(effect: dict) -> str:
+    """A paired difference (:func:`asn.experiments.measures.paired_difference`)
+    as the text leads with it: the effect, its interval, the states and how
+    many count as independent.
+
+    >>> effect_text({"difference": -0.27, "interval": [-0.34, -0.2], "n": 1024,
+    ...              "n_effective": 758.0})
+    '-0.27 [-0.34, -0.20] (1,024 states, 758 effective)'
+    """
+    low, high = effect["interval"]
+    return (
+        f"{effect['difference']:+.2f} {interval_text(low, high)} "
+        f"({effect['n']:,} states, {effect['n_effective']:,.0f} effective)"
+    )
+
+
+def effective_text(figure: dict) -> str:
+    """A figure's n_effective as printed: whole states, "-" where it has none.
+
+    >>> effective_text({"n_effective": 565.5}), effective_text({})
+    ('566', '-')
+    """
+    found = figure.get("n_effective")
+    return "-" if found is None else f"{found:,.0f}"
 
 
 def interval_text(low: float, high: float) -> str:
