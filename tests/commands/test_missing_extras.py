@@ -29,7 +29,7 @@ ROWS = [
         "mujoco",
         ["plant", "serve", "--gantry"],
         "asn plant: the gantry needs MuJoCo: pip install 'asn[gantry]'",
-        1,
+        2,
     ),
 ]
 

@@ -100,10 +100,10 @@ def _cycle() -> tuple[np.ndarray, np.ndarray]:
     the 65,536 draws from 45974 visit every state once.
     """
     order = np.empty(N_STATES, dtype=np.int64)
-    state = APPENDIX_A_RND
+    rng = Random(APPENDIX_A_RND)
     for draw in range(N_STATES):
-        order[draw] = state
-        state = (state * Random.MULTIPLIER + Random.INCREMENT) % N_STATES
+        order[draw] = rng.state
+        rng.random()
     position = np.empty(N_STATES, dtype=np.int64)
     position[order] = np.arange(N_STATES, dtype=np.int64)
     return order, position

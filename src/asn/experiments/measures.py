@@ -304,7 +304,7 @@ def block_rows(count: int, block: int, resamples: int, seed: int = 1982) -> np.n
     if resamples < 1:
         raise ValueError(f"resamples must be at least 1, not {resamples}")
     block = min(max(1, int(block)), count)
-    blocks = -(-count // block)
+    blocks = (count + block - 1) // block
     starts = np.random.default_rng(seed).integers(0, count, size=(resamples, blocks))
     rows = (starts[:, :, None] + np.arange(block)) % count
     return rows.reshape(resamples, -1)[:, :count]
