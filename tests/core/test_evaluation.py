@@ -493,11 +493,11 @@ def test_help_options_lists_the_new_words():
         "EVALUATION",
     ):
         assert f"\n  {word} " in text
-    assert "\n  EVALUATION   EVERY-STEP         one of EVERY-STEP EVERY-K AT-GOAL DELAYED" in text
-    assert "\n  CRITIC       0     0 or 1: the adaptive critic's R (BSA83)\n" in text
-    assert "\n  CRITIC-TRACE 80    0..99 hundredths: the critic's input trace decay\n" in text
+    assert "\n  EVALUATION     EVERY-STEP         one of EVERY-STEP EVERY-K AT-GOAL DELAYED" in text
+    assert "\n  CRITIC         0     0 or 1: the adaptive critic's R (BSA83)\n" in text
+    assert "\n  CRITIC-TRACE   80    0..99: the critic's input trace decay, hundredths\n" in text
     on, _ = transcript(["1 CRITIC ! HELP-OPTIONS"])
-    assert "\n  CRITIC       1     0 or 1" in on
+    assert "\n  CRITIC         1     0 or 1" in on
 
 
 def test_show_net_ends_with_the_critics_v_row():

@@ -542,12 +542,12 @@ def test_the_obstacle_words_set_and_clear_the_box():
     _, f = transcript(["20 30 -40 40 -40 40 !OBSTACLE"])
     assert f.machine.config.obstacle == ((20, 30), (-40, 40), (-40, 40))
     text, _ = transcript(["20 30 -40 40 -40 40 !OBSTACLE HELP-OPTIONS"])
-    assert "  OBSTACLE     20 30 -40 40 -40 40 lo1 hi1" in text
-    assert "  HIDDEN       0     0..32 hidden ASN elements" in text
+    assert "  OBSTACLE       20 30 -40 40 -40 40 lo1 hi1" in text
+    assert "  HIDDEN         0     0..32: hidden ASN elements" in text
     run_lines(f, ["NO-OBSTACLE"], Output(io.StringIO()))
     assert f.machine.config == Config()
     text, _ = transcript(["HELP-OPTIONS"])
-    assert "  OBSTACLE     NONE" in text
+    assert "  OBSTACLE       NONE" in text
 
 
 def test_a_refused_box_changes_nothing():

@@ -1,4 +1,4 @@
-"""Bound cells (the system variables, the ASN's variables) are two bytes of memory.
+"""Bound cells (the system variables) are two bytes of memory.
 
 A bound cell's value lives elsewhere (an attribute of the interpreter, a
 field of the machine); `@ !` reach it through its getter and setter, and so
@@ -18,7 +18,6 @@ from asn.forth.errors import (
 )
 from asn.forth.interpreter import Forth
 from asn.forth.memory import SIZE
-from asn.words.vocabulary import AsnForth
 
 
 def system(*lines, typed=()):
@@ -108,21 +107,6 @@ def test_a_byte_store_the_setter_refuses_is_a_one_line_error():
     with pytest.raises(WordError, match="^C! 4101 IS NOT A VOCABULARY$"):
         f.interpret("5 CONTEXT C!")
     assert f.context == f.forth_vocabulary
-
-
-@pytest.mark.parametrize(
-    "session, printed",
-    [
-        ("C ? 5 C C! C ?", "100 5 "),
-        ("STEPSIZE C@ . 3 STEPSIZE 1+ C! STEPSIZE ?", "1 769 "),
-        ("C PAD 2 CMOVE PAD ?", "100 "),
-        ("C 1 0 FILL C ?", "0 "),
-    ],
-)
-def test_the_asn_variables_bytes(session, printed):
-    f = AsnForth(out=io.StringIO())
-    f.interpret(session)
-    assert f.out.getvalue() == printed
 
 
 class Recorder:

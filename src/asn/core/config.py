@@ -137,6 +137,9 @@ from typing import Any
 
 __all__ = [
     "Config",
+    "Option",
+    "OPTIONS",
+    "OPTIONS_BY_NAME",
     "ENCODERS",
     "ACTUATORS",
     "ARITHMETICS",
@@ -164,34 +167,117 @@ RANGE = 100
 
 CELL_MIN, CELL_MAX = -32768, 32767
 
-# (name, least, greatest) of every integer option
-_INT_BOUNDS = {
-    "joints": (1, MAX_JOINTS),
-    "boxes": (1, 2 * RANGE),
-    "tilings": (1, 100),
-    "tiles": (1, 2 * RANGE),
-    "max_step": (1, RANGE),
-    "speed_limit": (1, RANGE),
-    # issue 10: evaluation, traces, critic
-    "eval_every": (2, 1000),
-    "goal_radius": (0, RANGE),
-    "delay": (1, 100),
-    "trace": (0, 99),
-    "beta": (0, 100),
-    "gamma": (0, 100),
-    "critic_trace": (0, 99),
-    # issue 19: the payoff critic, the step cost
-    "step_cost": (0, 100),
-}
-_CHOICES = {
-    "encoder": ENCODERS,
-    "actuator": ACTUATORS,
-    "arithmetic": ARITHMETICS,
-    "evaluation": EVALUATIONS,
-    "critic_kind": CRITIC_KINDS,
-    "critic_encoder": CRITIC_ENCODERS,
-}
-_BOOLS = ("goal_inputs", "critic")
+
+@dataclass(frozen=True)
+class Option:
+    """One option of :class:`Config`: its field, its shell word, its values, its help.
+
+    An integer option has ``bounds`` (least, greatest); a choice has
+    ``choices`` (the field's values) and ``names`` (the shell's constants
+    pushing their numbers 0, 1, ...); a flag has neither and is True or
+    False. The shell's words (:mod:`asn.words.vocabulary`), HELP-OPTIONS and
+    the commands' arguments (:mod:`asn.commands.arguments`) are made from
+    :data:`OPTIONS`; :meth:`check` is the configuration's own test.
+
+    >>> OPTIONS_BY_NAME["joints"].kind, OPTIONS_BY_NAME["critic"].kind
+    ('int', 'flag')
+    >>> OPTIONS_BY_NAME["step_cost"].check(101)
+    Traceback (most recent call last):
+    ...
+    ValueError: step_cost must be an integer in 0..100, not 101
+    """
+
+    name: str
+    word: str
+    help: str
+    bounds: tuple[int, int] | None = None
+    choices: tuple[str, ...] = ()
+    names: tuple[str, ...] = ()
+
+    @property
+    def kind(self) -> str:
+        """ "int", "choice" or "flag"."""
+        return "int" if self.bounds else "choice" if self.choices else "flag"
+
+    def check(self, value: Any) -> None:
+        """ValueError, one line naming the option and what it allows, unless `value` is one."""
+        if self.bounds:
+            _check_int(self.name, value, *self.bounds)
+        elif self.choices:
+            _check_choice(self.name, value, self.choices)
+        elif not isinstance(value, bool):
+            raise ValueError(f"{self.name} must be True or False, not {value!r}")
+
+
+def _int(name: str, word: str, least: int, greatest: int, help: str) -> Option:
+    return Option(name, word, help, bounds=(least, greatest))
+
+
+OPTIONS: tuple[Option, ...] = (
+    _int("joints", "JOINTS", 1, MAX_JOINTS, "linear joints, one cell each"),
+    _int("boxes", "NUM-BOXES", 1, 2 * RANGE, "intervals per joint (BOXES)"),
+    _int("tilings", "NUM-TILINGS", 1, 100, "offset tilings (TILES)"),
+    _int("tiles", "NUM-TILES", 1, 2 * RANGE, "tiles per tiling (TILES)"),
+    _int("max_step", "MAX-STEP", 1, RANGE, "joint units a step at most (VARIABLE-INCREMENT)"),
+    _int("speed_limit", "SPEED-LIMIT", 1, RANGE, "joint units a step (VELOCITY, ACCELERATION)"),
+    Option("goal_inputs", "GOAL-INPUTS", "the goal appended to the inputs"),
+    _int("eval_every", "EVAL-EVERY", 2, 1000, "the payoff read every K steps (EVERY-K)"),
+    _int("goal_radius", "GOAL-RADIUS", 0, RANGE, "the goal region, joint units (AT-GOAL)"),
+    _int("delay", "DELAY", 1, 100, "steps R arrives late (DELAYED)"),
+    _int("trace", "TRACE", 0, 99, "eligibility decay, hundredths (0: the 1982 rule)"),
+    Option("critic", "CRITIC", "the adaptive critic's R (BSA83)"),
+    _int("beta", "BETA", 0, 100, "the critic's learning rate, hundredths"),
+    _int("gamma", "GAMMA", 0, 100, "the critic's discount, hundredths"),
+    _int("critic_trace", "CRITIC-TRACE", 0, 99, "the critic's input trace decay, hundredths"),
+    _int("hidden", "HIDDEN", 0, MAX_HIDDEN, "hidden ASN elements under the output cells"),
+    _int("step_cost", "STEP-COST", 0, 100, "-R of an AT-GOAL step neither at the goal nor out"),
+    Option(
+        "encoder",
+        "ENCODER",
+        "how a position becomes inputs",
+        choices=ENCODERS,
+        names=("RAMPS", "BOXES", "TILES"),
+    ),
+    Option(
+        "actuator",
+        "ACTUATOR",
+        "how the outputs move the arm",
+        choices=ACTUATORS,
+        names=("INCREMENT", "VARIABLE-INCREMENT", "VELOCITY", "ACCELERATION"),
+    ),
+    Option(
+        "arithmetic",
+        "ARITHMETIC",
+        "16-bit cells or float64",
+        choices=ARITHMETICS,
+        names=("FIXED", "FLOAT"),
+    ),
+    Option(
+        "evaluation",
+        "EVALUATION",
+        "what R a step learns from",
+        choices=EVALUATIONS,
+        names=("EVERY-STEP", "EVERY-K", "AT-GOAL", "DELAYED"),
+    ),
+    Option(
+        "critic_kind",
+        "CRITIC-KIND",
+        "BSA83's ACE, or the payoff critic (with CRITIC 1)",
+        choices=CRITIC_KINDS,
+        names=("ACE", "PAYOFF"),
+    ),
+    Option(
+        "critic_encoder",
+        "CRITIC-ENCODER",
+        "the payoff critic's inputs: the ASN's, or its own coding",
+        choices=CRITIC_ENCODERS,
+        names=("INPUTS", "BOXES", "TILES"),
+    ),
+)
+"""Every option but the obstacle (a box, set by !OBSTACLE), in HELP-OPTIONS' order."""
+
+OPTIONS_BY_NAME = {option.name: option for option in OPTIONS}
+_CHECK_ORDER = tuple(o for kind in ("int", "choice", "flag") for o in OPTIONS if o.kind == kind)
 
 
 @dataclass(frozen=True)
@@ -213,7 +299,7 @@ class Config:
     max_step: int = 10
     speed_limit: int = 4
     arithmetic: str = "fixed"
-    # issue 10: evaluation, traces, critic
+    # what R the step learns from: the schedule, the traces, the critic
     evaluation: str = "every-step"
     eval_every: int = 10
     goal_radius: int = 5
@@ -223,10 +309,10 @@ class Config:
     beta: int = 50
     gamma: int = 95
     critic_trace: int = 80
-    # issue 10: hidden layer, obstacle
+    # the hidden layer, the obstacle
     hidden: int = 0
     obstacle: tuple[tuple[int, int], ...] | None = None
-    # issue 19: the payoff critic, the step cost
+    # the payoff critic, the step cost
     critic_kind: str = "ace"
     critic_encoder: str = "inputs"
     step_cost: int = 0
@@ -238,14 +324,11 @@ class Config:
 
     # -- validation, in one place -----------------------------------------
     def _check(self) -> None:
-        for name, (least, greatest) in _INT_BOUNDS.items():
-            _check_int(name, getattr(self, name), least, greatest)
-            object.__setattr__(self, name, int(getattr(self, name)))  # numpy ints too
-        for name, allowed in _CHOICES.items():
-            _check_choice(name, getattr(self, name), allowed)
-        for name in _BOOLS:
-            if not isinstance(getattr(self, name), bool):
-                raise ValueError(f"{name} must be True or False, not {getattr(self, name)!r}")
+        for option in _CHECK_ORDER:
+            value = getattr(self, option.name)
+            option.check(value)
+            if option.bounds:
+                object.__setattr__(self, option.name, int(value))  # numpy ints too
         if self.inputs > CELL_MAX:
             raise ValueError(
                 f"{self.encoder} of this size needs {self.inputs} inputs, "
@@ -253,9 +336,7 @@ class Config:
             )
 
     def _check_layers(self) -> None:
-        """``hidden`` in 0..32; ``obstacle`` None or one (lo, hi) cell pair per joint."""
-        _check_int("hidden", self.hidden, 0, MAX_HIDDEN)
-        object.__setattr__(self, "hidden", int(self.hidden))
+        """``obstacle`` None or one (lo, hi) cell pair per joint (``hidden`` is in OPTIONS)."""
         if self.obstacle is not None:
             object.__setattr__(self, "obstacle", _box(self.obstacle, self.joints))
 

@@ -27,11 +27,13 @@ from __future__ import annotations
 
 import contextlib
 import os
+import textwrap
 from collections.abc import Callable
 from contextlib import AbstractContextManager as ContextManager
 from typing import Any
 
 from asn.core import printing
+from asn.core.config import OPTIONS, RANGE, Option
 from asn.core.fixedpoint import cell, clamp, star_e, ten_pow, ucell
 from asn.core.machine import VARIABLES, Machine
 from asn.core.plant import PlantError
@@ -47,8 +49,6 @@ from asn.forth.interpreter import (
     WordError,
     Writer,
 )
-
-RANGE = 100  # block 313's RANGE: CLAMP's upper end
 
 ProgressFactory = Callable[[], ContextManager[Callable[[int, int], None] | None]]
 
@@ -351,130 +351,93 @@ def _reason(e: Exception) -> str:
 
 
 def _define_options(f: AsnForth) -> None:
-    """The general core's options as variables (asn.core.config), 1982 by default.
+    """The general core's options as variables (asn.core.config.OPTIONS), 1982 by default.
 
     `5 JOINTS !`, `BOXES ENCODER !`, `1 GOAL-INPUTS !`, `VELOCITY ACTUATOR !`,
     `FLOAT ARITHMETIC !`, `7 NUM-BOXES !`, `4 HIDDEN !`...: a store rebuilds the machine
     (:meth:`Machine.reconfigured`: a zero network, the rest kept); a refused
-    value is one line and changes nothing. ENCODER, ACTUATOR and ARITHMETIC
-    hold the number of a choice, pushed by its constant (RAMPS BOXES TILES,
-    INCREMENT VARIABLE-INCREMENT VELOCITY ACCELERATION, FIXED FLOAT;
-    EVALUATION's EVERY-STEP EVERY-K AT-GOAL DELAYED). `1 CRITIC !` turns the
-    critic on, `80 TRACE !` the traces (asn.core.evaluation), and SHOW-NET then
-    ends with the critic's V row. `4 HIDDEN !` puts a hidden layer under the
-    output cells (asn.core.layers). HELP-OPTIONS lists them and the obstacle
-    (!OBSTACLE, NO-OBSTACLE); MOVE-TO and !GOAL take one value per joint.
+    value is one line and changes nothing. A choice (ENCODER, ACTUATOR,
+    ARITHMETIC, EVALUATION, CRITIC-KIND, CRITIC-ENCODER) holds the number of
+    its value, pushed by the value's constant (RAMPS BOXES TILES, ...); a flag
+    (GOAL-INPUTS, CRITIC) holds 0 or 1. `1 CRITIC !` turns the critic on,
+    `80 TRACE !` the traces (asn.core.evaluation), and SHOW-NET then ends with
+    the critic's V row. HELP-OPTIONS lists them and the obstacle (!OBSTACLE,
+    NO-OBSTACLE); MOVE-TO and !GOAL take one value per joint.
     """
-    from asn.core.config import ACTUATORS, ARITHMETICS, ENCODERS, EVALUATIONS
-
-    choices = {
-        "encoder": ("ENCODER", ENCODERS, ("RAMPS", "BOXES", "TILES")),
-        "actuator": (
-            "ACTUATOR",
-            ACTUATORS,
-            ("INCREMENT", "VARIABLE-INCREMENT", "VELOCITY", "ACCELERATION"),
-        ),
-        "arithmetic": ("ARITHMETIC", ARITHMETICS, ("FIXED", "FLOAT")),
-        # issue 10: evaluation, traces, critic
-        "evaluation": (
-            "EVALUATION",
-            EVALUATIONS,
-            ("EVERY-STEP", "EVERY-K", "AT-GOAL", "DELAYED"),
-        ),
-    }
-    numbers = {
-        "joints": "JOINTS",
-        "boxes": "NUM-BOXES",
-        "tilings": "NUM-TILINGS",
-        "tiles": "NUM-TILES",
-        "max_step": "MAX-STEP",
-        "speed_limit": "SPEED-LIMIT",
-        "goal_inputs": "GOAL-INPUTS",
-        # issue 10: evaluation, traces, critic
-        "eval_every": "EVAL-EVERY",
-        "goal_radius": "GOAL-RADIUS",
-        "delay": "DELAY",
-        "trace": "TRACE",
-        "critic": "CRITIC",
-        "beta": "BETA",
-        "gamma": "GAMMA",
-        "critic_trace": "CRITIC-TRACE",
-        "hidden": "HIDDEN",
-    }
-    option_help = {
-        "joints": "1..8 linear joints, one cell each",
-        "boxes": "1..200 intervals per joint (BOXES ENCODER)",
-        "tilings": "1..100 offset tilings (TILES ENCODER)",
-        "tiles": "1..200 tiles per tiling (TILES ENCODER)",
-        "max_step": "1..100 joint units (VARIABLE-INCREMENT)",
-        "speed_limit": "1..100 joint units a step (VELOCITY, ACCELERATION)",
-        "goal_inputs": "0 or 1: the goal appended to the inputs",
-        # issue 10: evaluation, traces, critic
-        "eval_every": "2..1000: the payoff read every K steps (EVERY-K)",
-        "goal_radius": "0..100 joint units: the goal region (AT-GOAL)",
-        "delay": "1..100 steps R arrives late (DELAYED)",
-        "trace": "0..99 hundredths: eligibility decay (0: the 1982 rule)",
-        "critic": "0 or 1: the adaptive critic's R (BSA83)",
-        "beta": "0..100 hundredths: the critic's learning rate",
-        "gamma": "0..100 hundredths: the critic's discount",
-        "critic_trace": "0..99 hundredths: the critic's input trace decay",
-        "hidden": "0..32 hidden ASN elements under the output cells",
-    }
-    flags = ("goal_inputs", "critic")
-
-    def current(option: str) -> int:
-        value = getattr(f.machine.config, option)
-        return choices[option][1].index(value) if option in choices else int(value)
-
-    def change(option: str, word: str, n: int) -> None:
-        if option in choices:
-            _, values, names = choices[option]
-            if not 0 <= n < len(values):
-                allowed = ", ".join(f"{c} ({i})" for i, c in enumerate(names))
-                raise ForthError(f"{word} {n} REFUSED: {word} must be one of {allowed}")
-            value: Any = values[n]
-        else:
-            value = bool(n) if option in flags else n
-        try:
-            f.machine = f.machine.reconfigured(**{option: value})
-        except (ValueError, PlantError) as e:
-            raise ForthError(f"{word} {n} REFUSED: {_reason(e)}") from None
-
-    def help_options(f: AsnForth) -> None:
-        config = f.machine.config
-        lines = ["OPTIONS (n WORD ! changes one, zeroing the network; 1982 defaults):"]
-        for option, word in numbers.items():
-            value = getattr(config, option)
-            shown = int(value) if option in flags else value
-            lines.append(f"  {word:<13}{shown:<6}{option_help[option]}")
-        for option, (word, values, names) in choices.items():
-            name = names[values.index(getattr(config, option))]
-            lines.append(f"  {word:<13}{name:<19}one of {' '.join(names)}")
-        lines.append(_obstacle_line(config.obstacle))
-        f.write("\n".join(lines) + "\n")
-
-    def bind(option: str, word: str) -> None:
-        f.variable(
-            word,
-            lambda: current(option),
-            lambda n: change(option, word, n),
-            doc="( -- addr ) an option of the general core",
-        )
-
-    for option, word in numbers.items():
-        bind(option, word)
-    for option, (word, values, names) in choices.items():
-        bind(option, word)
-        for i, name in enumerate(names):
-            f.constant(name, _pushes(i), doc=f"( -- {i} ) {word} {values[i]}")
-    _word(f, "HELP-OPTIONS", help_options, "( -- ) the general core's options")
+    for option in OPTIONS:
+        _bind(f, option)
+        for i, name in enumerate(option.names):
+            if name not in f.words:  # BOXES and TILES: ENCODER's numbers too
+                f.constant(name, _pushes(i), doc=f"( -- {i} ) {option.word} {option.choices[i]}")
+    _word(f, "HELP-OPTIONS", _help_options, "( -- ) the general core's options")
     _obstacle_words(f)
 
 
-def _obstacle_line(obstacle) -> str:
-    """HELP-OPTIONS' line for the obstacle: its box, or NONE."""
+def _bind(f: AsnForth, option: Option) -> None:
+    """The variable of one option: a fetch pushes its number, a store rebuilds the machine."""
+
+    def current() -> int:
+        value = getattr(f.machine.config, option.name)
+        return option.choices.index(value) if option.choices else int(value)
+
+    def change(n: int) -> None:
+        value: Any = n
+        if option.choices:
+            if not 0 <= n < len(option.choices):
+                allowed = ", ".join(f"{c} ({i})" for i, c in enumerate(option.names))
+                told = f"{option.word} must be one of {allowed}"
+                raise ForthError(f"{option.word} {n} REFUSED: {told}")
+            value = option.choices[n]
+        elif option.kind == "flag":
+            value = bool(n)
+        try:
+            f.machine = f.machine.reconfigured(**{option.name: value})
+        except (ValueError, PlantError) as e:
+            raise ForthError(f"{option.word} {n} REFUSED: {_reason(e)}") from None
+
+    f.variable(option.word, current, change, doc="( -- addr ) an option of the general core")
+
+
+_HELP_WIDTH = 80  # HELP-OPTIONS' lines, as a terminal's
+_WORD_COLUMN = 15  # the widest word, CRITIC-ENCODER, and a space
+
+
+def _help_options(f: AsnForth) -> None:
+    """HELP-OPTIONS ( -- ): every option's word, value and meaning, then the obstacle."""
+    config = f.machine.config
+    lines = ["OPTIONS (n WORD ! changes one, zeroing the network; 1982 defaults):"]
+    for option in OPTIONS:
+        lines += _help_lines(option, getattr(config, option.name))
+    lines += _obstacle_lines(config.obstacle)
+    f.write("\n".join(lines) + "\n")
+
+
+def _help_lines(option: Option, value: Any) -> list[str]:
+    """An option's lines of HELP-OPTIONS, wrapped at 80 columns under its meaning."""
+    if option.choices:
+        shown, width = option.names[option.choices.index(value)], 19
+        text = f"one of {' '.join(option.names)}"
+    else:
+        shown, width = str(int(value)), 6
+        least, greatest = option.bounds or (0, 1)
+        allowed = "0 or 1" if option.kind == "flag" else f"{least}..{greatest}"
+        text = f"{allowed}: {option.help}"
+    return _wrapped(f"  {option.word:<{_WORD_COLUMN}}{shown:<{width}}", text)
+
+
+def _wrapped(lead: str, text: str) -> list[str]:
+    """`lead` then `text`, wrapped at 80 columns, its next lines under its first."""
+    indent = " " * len(lead)
+    return textwrap.wrap(
+        text, _HELP_WIDTH, initial_indent=lead, subsequent_indent=indent, break_on_hyphens=False
+    )
+
+
+def _obstacle_lines(obstacle) -> list[str]:
+    """HELP-OPTIONS' lines for the obstacle: its box, or NONE."""
     box = "NONE" if obstacle is None else " ".join(f"{lo} {hi}" for lo, hi in obstacle)
-    return f"  {'OBSTACLE':<13}{box:<18} lo1 hi1 .. lon hin !OBSTACLE, or NO-OBSTACLE"
+    lead = f"  {'OBSTACLE':<{_WORD_COLUMN}}{box:<18} "
+    return _wrapped(lead, "lo1 hi1 .. lon hin !OBSTACLE, or NO-OBSTACLE")
 
 
 def _obstacle_words(f: AsnForth) -> None:
