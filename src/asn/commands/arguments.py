@@ -1,4 +1,5 @@
-"""The argparse types and options that `asn census`, `asn sweep` and `asn plot` share.
+"""The argparse types and options that `asn census`, `asn sweep` and `asn plot` share,
+and the general core's options as arguments (from :data:`asn.core.config.OPTIONS`).
 
 Every argument is checked by its argparse type, so that a bad one is a usage
 error (one line, status 2) before anything runs. The checks say what was
@@ -9,11 +10,13 @@ outside a cell.
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 
 from asn.census import CELL_RANGE, TAIL, parse_ints, parse_states, spread_states
+from asn.core.config import OPTIONS, OPTIONS_BY_NAME, Config, Option
 from asn.core.fixedpoint import N_STATES
 
 Check = Callable[[str], int]
@@ -121,3 +124,63 @@ def states_from(args: argparse.Namespace) -> np.ndarray:
     if args.count is not None:
         return spread_states(args.count)
     return np.arange(N_STATES, dtype=np.int64)
+
+
+# -- the general core's options, from the one table ----------------------------------
+
+
+def option_value(option: Option) -> Check:
+    """An argparse type: an integer the option allows, refused with the configuration's message.
+
+    >>> option_value(OPTIONS_BY_NAME["joints"])("2")
+    2
+    """
+
+    def check(text: str) -> int:
+        value = _integer(text)
+        try:
+            option.check(value)
+        except ValueError as error:
+            raise argparse.ArgumentTypeError(str(error)) from None
+        return value
+
+    return check
+
+
+def add_option_arguments(
+    parser: argparse.ArgumentParser, names: Sequence[str] | None = None
+) -> None:
+    """--joints N, --encoder NAME, --goal-inputs, ...: the options `names` (all if None).
+
+    Each is the option's field with `-` for `_`; left out, it is absent
+    from :func:`options_from` (the 1982 default, or the command's own).
+    """
+    group = parser.add_argument_group("the general core's options (asn.core.config)")
+    for option in OPTIONS if names is None else [OPTIONS_BY_NAME[n] for n in names]:
+        flag = "--" + option.name.replace("_", "-")
+        if option.choices:
+            group.add_argument(flag, choices=option.choices, help=option.help)
+        elif option.kind == "flag":
+            group.add_argument(flag, action="store_const", const=True, help=option.help)
+        else:
+            least, greatest = option.bounds or (0, 0)
+            group.add_argument(
+                flag,
+                type=option_value(option),
+                metavar="N",
+                help=f"{least}..{greatest}: {option.help}",
+            )
+
+
+def options_from(args: argparse.Namespace) -> dict[str, Any]:
+    """The options given on the command line, by field name (Config.from_options takes them)."""
+    given = {option.name: getattr(args, option.name, None) for option in OPTIONS}
+    return {name: value for name, value in given.items() if value is not None}
+
+
+def config_from(parser: argparse.ArgumentParser, args: argparse.Namespace) -> Config:
+    """The configuration the options name; one that cannot be is a usage error (status 2)."""
+    try:
+        return Config.from_options(**options_from(args))
+    except ValueError as error:
+        parser.error(str(error))
