@@ -6,9 +6,13 @@ import random
 
 from asn import Machine
 from asn.batch import Batch
+from asn.core.actuators import ACTUATOR_FORMS
 from asn.core.config import ACTUATORS, ENCODERS
+from asn.core.encoders import ENCODER_FORMS
 
 FLOAT_TOLERANCE = 1e-9
+SMALL = {"boxes": 12, "tilings": 5, "tiles": 7, "max_step": 30, "speed_limit": 12}
+"""The largest size of each option an encoder or actuator reads, small enough to step quickly."""
 
 
 def random_options(rng: random.Random, arithmetic: str = "fixed") -> dict:
@@ -20,15 +24,9 @@ def random_options(rng: random.Random, arithmetic: str = "fixed") -> dict:
         "actuator": rng.choice(ACTUATORS),
         "arithmetic": arithmetic,
     }
-    if options["encoder"] == "boxes":
-        options["boxes"] = rng.randint(1, 12)
-    if options["encoder"] == "tiles":
-        options["tilings"] = rng.randint(1, 5)
-        options["tiles"] = rng.randint(1, 7)
-    if options["actuator"] == "variable":
-        options["max_step"] = rng.randint(1, 30)
-    if options["actuator"] in ("velocity", "acceleration"):
-        options["speed_limit"] = rng.randint(1, 12)
+    reads = ENCODER_FORMS[options["encoder"]].reads + ACTUATOR_FORMS[options["actuator"]].reads
+    for name in reads:
+        options[name] = rng.randint(1, SMALL[name])
     if rng.random() < 0.3:  # a size its encoder ignores
         options.setdefault("boxes", rng.randint(1, 200))
     return options

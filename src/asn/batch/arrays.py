@@ -29,10 +29,11 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from asn.core.actuators import actuator_of, float_drive
 from asn.core.config import RANGE, Config
 from asn.core.encoders import ON, inputs_in_order
 from asn.core.fixedpoint import N_STATES, Random, cell, scaling
@@ -63,6 +64,8 @@ __all__ = [
     "gauss_table",
     "joint_rows",
     "ramps",
+    "ARRAY_ENCODERS",
+    "position_coder",
     "record_row",
     "recording",
     "reinf",
@@ -475,12 +478,34 @@ def tiles(positions, tilings: int, n: int) -> np.ndarray:
     return on.reshape((p.shape[0] * tilings * n,) + p.shape[1:])
 
 
+ARRAY_ENCODERS: dict[str, Callable[[Config, np.ndarray], np.ndarray]] = {
+    "ramps": lambda config, positions: ramps(positions),
+    "boxes": lambda config, positions: tiles(positions, 1, config.boxes),
+    "tiles": lambda config, positions: tiles(positions, config.tilings, config.tiles),
+}
+"""The array form of each encoder of :data:`asn.core.encoders.ENCODER_FORMS`, by its name:
+int cells (joints, ...) to int16 inputs (inputs, ...)."""
+
+_IN_PLACE_ENCODERS = {"ramps": lambda config, k: Ramps(config.joints, k)}
+"""The encoders with a faster form for a lane of k machines, in place (:class:`Ramps`)."""
+
+
 def _position_inputs(config: Config, positions) -> np.ndarray:
-    if config.encoder == "ramps":
-        return ramps(positions)
-    if config.encoder == "boxes":
-        return tiles(positions, 1, config.boxes)
-    return tiles(positions, config.tilings, config.tiles)
+    return ARRAY_ENCODERS[config.encoder](config, positions)
+
+
+def position_coder(config: Config, k: int) -> Callable[[np.ndarray, np.ndarray], object]:
+    """SENSE's position inputs for a lane of k machines: ``code(pos, out)`` writes
+    the inputs of pos (joints, k) into out (position inputs, k)."""
+    fast = _IN_PLACE_ENCODERS.get(config.encoder)
+    if fast is not None:
+        return fast(config, k)
+    form = ARRAY_ENCODERS[config.encoder]
+
+    def code(pos: np.ndarray, out: np.ndarray) -> None:
+        out[...] = form(config, pos)
+
+    return code
 
 
 def encode(config: Config, positions, goals=None, velocities=None) -> np.ndarray:
@@ -531,33 +556,26 @@ def act(
     clamp(`a s 100 */`, -M, M) (the float variant: a*s unrounded).
     """
     start = None if config.obstacle is None else pos.copy()
-    if config.actuator == "variable":
-        if activation is None:
-            raise ValueError("the variable actuator needs the activations S + noise")
-        _variable(config, pos, activation, stepsize)
-    elif config.actuator == "increment":
-        if isinstance(stepsize, int) and stepsize == 1:
-            np.add(pos, moves, out=pos, casting="unsafe")
-        else:
-            np.add(pos, np.multiply(moves, stepsize, dtype=pos.dtype), out=pos)
+    mode = actuator_of(config)
+    if pos.dtype.kind == "f":
+        drive = float_drive(config, moves, activation, stepsize)
     else:
-        push = np.multiply(moves, stepsize, dtype=pos.dtype)  # `Y 1 YEXP 0 0 *E STEPSIZE *`
-        if config.actuator == "acceleration":
-            np.add(push, vel, out=push)
-        np.clip(push, -config.speed_limit, config.speed_limit, out=vel)
-        np.add(pos, vel, out=pos)
+        drive = _cell_drive(config, moves, activation, stepsize, pos.dtype)
+    mode.move(config, pos, vel, drive)
     if start is not None:
         block(config.obstacle, start, pos, vel)
 
 
-def _variable(config: Config, pos: np.ndarray, activation: np.ndarray, stepsize) -> None:
-    """The variable actuator: p += clamp(`a s SEXP 0 0 *E`, -M, M), `a s 100 */` in cells."""
-    if pos.dtype.kind == "f":
-        step = np.asarray(activation, dtype=np.float64) * stepsize
-    else:
-        step = star_slash(activation, stepsize, 100)
-    np.clip(step, -config.max_step, config.max_step, out=step)
-    np.add(pos, step, out=pos)
+def _cell_drive(config: Config, moves, activation, stepsize, kind) -> np.ndarray:
+    """Each joint's drive in cells: `Y 1 YEXP 0 0 *E STEPSIZE *` (moves times STEPSIZE,
+    wrapped), or by activation `a s SEXP 0 0 *E`, `a s 100 */`."""
+    if actuator_of(config).by_activation:
+        if activation is None:
+            raise ValueError(f"the {config.actuator} actuator needs the activations S + noise")
+        return star_slash(activation, stepsize, 100)
+    if isinstance(stepsize, int) and stepsize == 1 and moves.dtype == kind:
+        return moves
+    return np.multiply(moves, stepsize, dtype=kind)
 
 
 def block(obstacle, start: np.ndarray, pos: np.ndarray, vel: np.ndarray) -> None:

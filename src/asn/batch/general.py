@@ -404,7 +404,7 @@ class FixedLane(arrays.LaneArrays):
         self.k = k = hi - lo
         self.gaussian = arrays.Gauss(self.std)
         self.update = arrays.UpdateWS(self.c, self.w.shape)
-        self.ramps = arrays.Ramps(config.joints, k)
+        self.code_positions = arrays.position_coder(config, k)
         self.cellnc_float = arrays.exactness()["cellnc"]
         self.positions_only = config.replace(goal_inputs=False, actuator="increment")
         self.split = config.position_inputs
@@ -441,10 +441,7 @@ class FixedLane(arrays.LaneArrays):
     def sense(self) -> None:
         """SENSE: the position's inputs, then the velocity's (the goal's are set)."""
         config, x = self.config, self.x
-        if config.encoder == "ramps":
-            self.ramps(self.pos, x[: self.split])
-        else:
-            x[: self.split] = arrays.encode(self.positions_only, self.pos)
+        self.code_positions(self.pos, x[: self.split])
         if config.has_velocity:
             x[self.vel_at :] = arrays.velocity_ramps(self.vel, config.speed_limit)
 

@@ -28,10 +28,16 @@ and position with the new velocity (semi-implicit Euler, one step a unit of
 time). With the velocity modes the encoder sees v' at the next SENSE
 (:func:`asn.core.encoders.velocity_ramps`).
 
-Each mode comes as :func:`act` (one machine, int cells) and :func:`act_float`
-(the float variant: no truncation, no wrap); the array form for many
-machines, cells or floats, is :func:`asn.batch.arrays.act`.
+Each mode is one entry of :data:`ACTUATOR_FORMS`: whether the plant
+carries a velocity, whether the activation (not y) drives it, its scalar
+form on int cells (:func:`act`, one machine) and its array form (``move``),
+which moves positions and velocities in place over numpy arrays, int16
+cells (wrapping as cells do) or float64 (the float variant: no truncation,
+no wrap; :func:`act_float`). The batch engine (:func:`asn.batch.arrays.act`)
+calls the same ``move`` and :func:`float_drive`; no caller asks which mode
+it has.
 
+>>> from asn.core.config import Config
 >>> act(Config(), (10, 10, 10), None, (-100, 0, 100))
 ((9, 10, 11), (0, 0, 0))
 >>> act(Config(joints=1, actuator="acceleration"), (5,), (3,), (100,))
@@ -40,14 +46,18 @@ machines, cells or floats, is :func:`asn.batch.arrays.act`.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from asn.core.config import Config
 from asn.core.fixedpoint import add, mul, star_e
 
-__all__ = ["act", "act_float", "block"]
+if TYPE_CHECKING:  # the configuration names its actuator from this module's table
+    from asn.core.config import Config
+
+__all__ = ["Actuator", "ACTUATOR_FORMS", "actuator_of", "act", "act_float", "float_drive", "block"]
 
 Joints = tuple[int, ...]
 
@@ -55,6 +65,89 @@ Joints = tuple[int, ...]
 def _hold(n: int, limit: int) -> int:
     """n held in -limit..limit."""
     return max(-limit, min(limit, n))
+
+
+# -- the four modes, each in its scalar and array forms ------------------------------
+
+
+def _increment(config: Config, p: Joints, v: Joints, d: Sequence[int]) -> tuple[Joints, Joints]:
+    return tuple(add(pi, di) for pi, di in zip(p, d, strict=False)), v
+
+
+def _variable(config: Config, p: Joints, v: Joints, d: Sequence[int]) -> tuple[Joints, Joints]:
+    steps = [_hold(di, config.max_step) for di in d]
+    return tuple(add(pi, si) for pi, si in zip(p, steps, strict=False)), v
+
+
+def _velocity(config: Config, p: Joints, v: Joints, d: Sequence[int]) -> tuple[Joints, Joints]:
+    speed = tuple(_hold(di, config.speed_limit) for di in d)
+    return tuple(add(pi, vi) for pi, vi in zip(p, speed, strict=False)), speed
+
+
+def _acceleration(config: Config, p: Joints, v: Joints, d: Sequence[int]) -> tuple[Joints, Joints]:
+    limit = config.speed_limit
+    speed = tuple(_hold(add(vi, di), limit) for vi, di in zip(v, d, strict=False))
+    return tuple(add(pi, vi) for pi, vi in zip(p, speed, strict=False)), speed
+
+
+def _move_increment(config: Config, pos: np.ndarray, vel: np.ndarray, d: np.ndarray) -> None:
+    np.add(pos, d, out=pos, casting="unsafe")
+
+
+def _move_variable(config: Config, pos: np.ndarray, vel: np.ndarray, d: np.ndarray) -> None:
+    np.add(pos, np.clip(d, -config.max_step, config.max_step), out=pos, casting="unsafe")
+
+
+def _move_velocity(config: Config, pos: np.ndarray, vel: np.ndarray, d: np.ndarray) -> None:
+    np.clip(d, -config.speed_limit, config.speed_limit, out=vel, casting="unsafe")
+    np.add(pos, vel, out=pos)
+
+
+def _move_acceleration(config: Config, pos: np.ndarray, vel: np.ndarray, d: np.ndarray) -> None:
+    np.add(vel, d, out=vel, casting="unsafe")
+    np.clip(vel, -config.speed_limit, config.speed_limit, out=vel)
+    np.add(pos, vel, out=pos)
+
+
+Move = Callable[["Config", np.ndarray, np.ndarray, np.ndarray], None]
+
+
+@dataclass(frozen=True)
+class Actuator:
+    """One actuator mode: what it carries and reads, and its two forms.
+
+    ``reads`` names the options that bound it; ``velocity``: the plant
+    carries a velocity per joint (and the encoder sees it);
+    ``by_activation``: the drive d of a joint is the activation `a s SEXP 0
+    0 *E` (S + GAUSS), not `y 1 YEXP 0 0 *E STEPSIZE *`;
+    ``scalar(config, p, v, d)`` is the new (p, v) as cells; ``move(config,
+    pos, vel, d)`` moves the arrays (joints, ...) in place, cells or floats.
+    """
+
+    reads: tuple[str, ...]
+    velocity: bool
+    by_activation: bool
+    scalar: Callable[[Config, Joints, Joints, Sequence[int]], tuple[Joints, Joints]]
+    move: Move
+
+
+ACTUATOR_FORMS: dict[str, Actuator] = {
+    "increment": Actuator((), False, False, _increment, _move_increment),
+    "variable": Actuator(("max_step",), False, True, _variable, _move_variable),
+    "velocity": Actuator(("speed_limit",), True, False, _velocity, _move_velocity),
+    "acceleration": Actuator(("speed_limit",), True, False, _acceleration, _move_acceleration),
+}
+"""Every actuator mode by name, block 313's increment first (the configuration's choices)."""
+
+
+def actuator_of(config: Config) -> Actuator:
+    """The forms of config's actuator mode."""
+    return ACTUATOR_FORMS[config.actuator]
+
+
+def _needs_activation(config: Config, activation) -> None:
+    if activation is None:
+        raise ValueError(f"the {config.actuator} actuator needs the activations S + noise")
 
 
 # -- one machine, int cells ----------------------------------------------------
@@ -74,33 +167,33 @@ def act(
     """The new (position, velocity) after ACT in config's actuator mode.
 
     `velocity` None is at rest; `activation` (S + GAUSS per cell) is read
-    only by "variable". Every value is a cell.
+    only by a mode driven by it ("variable"). Every value is a cell.
     """
     joints = config.joints
     if len(position) != joints or len(y) != joints:
         raise ValueError(
             f"position and y must have {joints} joints, not {len(position)} and {len(y)}"
         )
-    velocity = tuple(velocity) if velocity is not None else (0,) * joints
-    mode = config.actuator
-    if mode == "variable":
-        if activation is None:
-            raise ValueError("the variable actuator needs the activations S + noise")
-        steps = [_hold(star_e(a, stepsize, sexp, 0, 0), config.max_step) for a in activation]
-        return tuple(add(p, d) for p, d in zip(position, steps, strict=False)), velocity
-    pushes = [mul(star_e(yi, 1, yexp, 0, 0), stepsize) for yi in y]
-    if mode == "increment":
-        return tuple(add(p, d) for p, d in zip(position, pushes, strict=False)), velocity
-    if mode == "velocity":
-        velocity = tuple(_hold(d, config.speed_limit) for d in pushes)
-    else:  # acceleration
-        velocity = tuple(
-            _hold(add(v, d), config.speed_limit) for v, d in zip(velocity, pushes, strict=False)
-        )
-    return tuple(add(p, v) for p, v in zip(position, velocity, strict=False)), velocity
+    at = tuple(velocity) if velocity is not None else (0,) * joints
+    mode = actuator_of(config)
+    if mode.by_activation:
+        _needs_activation(config, activation)
+        assert activation is not None
+        drive = [star_e(a, stepsize, sexp, 0, 0) for a in activation]
+    else:
+        drive = [mul(star_e(yi, 1, yexp, 0, 0), stepsize) for yi in y]
+    return mode.scalar(config, tuple(position), at, drive)
 
 
 # -- the float variant -----------------------------------------------------------
+
+
+def float_drive(config: Config, y, activations, stepsize) -> np.ndarray:
+    """Each joint's drive in float64: y * STEPSIZE, or (by activation) (S + noise) * STEPSIZE."""
+    if actuator_of(config).by_activation:
+        _needs_activation(config, activations)
+        y = activations
+    return np.asarray(y, dtype=np.float64) * np.asarray(stepsize, dtype=np.float64)
 
 
 def act_float(
@@ -109,33 +202,22 @@ def act_float(
     """The float variant of :func:`act` over arrays (joints first): y is -1.0, 0.0 or 1.0 and the
     activation S + noise is in real units; nothing truncated or wrapped.
 
+    >>> from asn.core.config import Config
     >>> p, v = act_float(Config(joints=1, actuator="variable"), [0.0], None, [1.0], [2.5])
     >>> p.tolist(), v.tolist()
     ([2.5], [0.0])
     """
+    d = float_drive(config, y, activations, stepsize)
     p = np.asarray(positions, dtype=np.float64)
+    shape = np.broadcast_shapes(p.shape, d.shape)
+    p = np.broadcast_to(p, shape).copy()
     v = (
-        np.zeros_like(p)
+        np.zeros(shape)
         if velocities is None
-        else np.broadcast_to(np.asarray(velocities, dtype=np.float64), p.shape).copy()
+        else np.broadcast_to(velocities, shape).astype(np.float64)
     )
-    s = np.asarray(stepsize, dtype=np.float64)
-    mode = config.actuator
-    if mode == "variable":
-        if activations is None:
-            raise ValueError("the variable actuator needs the activations S + noise")
-        steps = np.clip(
-            np.asarray(activations, dtype=np.float64) * s, -config.max_step, config.max_step
-        )
-        return p + steps, v
-    pushes = np.asarray(y, dtype=np.float64) * s
-    if mode == "increment":
-        return p + pushes, v
-    if mode == "velocity":
-        v = np.clip(pushes, -config.speed_limit, config.speed_limit)
-    else:  # acceleration
-        v = np.clip(v + pushes, -config.speed_limit, config.speed_limit)
-    return p + v, v
+    actuator_of(config).move(config, p, v, d)
+    return p, v
 
 
 # -- the obstacle: a box ACT cannot enter ------------------------------------------

@@ -135,6 +135,9 @@ from dataclasses import dataclass, fields
 from numbers import Integral
 from typing import Any
 
+from asn.core.actuators import ACTUATOR_FORMS
+from asn.core.encoders import ENCODER_FORMS, RANGE
+
 __all__ = [
     "Config",
     "Option",
@@ -151,9 +154,9 @@ __all__ = [
     "VELOCITY_ACTUATORS",
 ]
 
-ENCODERS = ("ramps", "boxes", "tiles")
-ACTUATORS = ("increment", "variable", "velocity", "acceleration")
-VELOCITY_ACTUATORS = ("velocity", "acceleration")
+ENCODERS = tuple(ENCODER_FORMS)  # ("ramps", "boxes", "tiles"): asn.core.encoders' table
+ACTUATORS = tuple(ACTUATOR_FORMS)  # increment, variable, velocity, acceleration
+VELOCITY_ACTUATORS = tuple(name for name, mode in ACTUATOR_FORMS.items() if mode.velocity)
 ARITHMETICS = ("fixed", "float")
 EVALUATIONS = ("every-step", "every", "goal", "delayed")
 CRITIC_KINDS = ("ace", "payoff")
@@ -162,8 +165,6 @@ PREDICTED_EVALUATIONS = ("every-step", "every")
 """The schedules the payoff critic goes with: those whose readings are P."""
 MAX_JOINTS = 8
 MAX_HIDDEN = 32
-RANGE = 100
-"""Block 313's `100 CON RANGE ( OF POSITION )`: the workspace is -100..100."""
 
 CELL_MIN, CELL_MAX = -32768, 32767
 
@@ -387,15 +388,8 @@ class Config:
     @property
     def is_1982(self) -> bool:
         """Behaves as the 1982 program (sizes of unused encoders and actuators aside)."""
-        return (
-            self.joints == 3
-            and self.encoder == "ramps"
-            and not self.goal_inputs
-            and self.actuator == "increment"
-            and self.arithmetic == "fixed"
-            and not self.learns_otherwise
-            and self.hidden == 0
-            and self.obstacle is None
+        return not self.learns_otherwise and all(
+            getattr(self, name) == getattr(_LISTING, name) for name in _LISTING_FIELDS
         )
 
     @property
@@ -406,16 +400,12 @@ class Config:
     @property
     def has_velocity(self) -> bool:
         """The plant carries a velocity per joint, and the encoder sees it."""
-        return self.actuator in VELOCITY_ACTUATORS
+        return ACTUATOR_FORMS[self.actuator].velocity
 
     @property
     def inputs_per_joint(self) -> int:
         """Inputs the position encoder gives one joint."""
-        if self.encoder == "ramps":
-            return 2
-        if self.encoder == "boxes":
-            return self.boxes
-        return self.tilings * self.tiles
+        return ENCODER_FORMS[self.encoder].size(self)
 
     @property
     def position_inputs(self) -> int:
@@ -535,3 +525,16 @@ def _check_choice(name: str, value: Any, allowed: Sequence[str]) -> None:
     if not isinstance(value, str) or value not in allowed:
         names = ", ".join(repr(a) for a in allowed)
         raise ValueError(f"{name} must be one of {names}, not {value!r}")
+
+
+_LISTING = Config()
+_LISTING_FIELDS = (
+    "joints",
+    "encoder",
+    "goal_inputs",
+    "actuator",
+    "arithmetic",
+    "hidden",
+    "obstacle",
+)
+"""The options whose defaults are the 1982 program (the others size or tune an option)."""

@@ -9,8 +9,12 @@ an input vector: the network never learns what its inputs mean.
 Every encoder comes in three forms that compute the same thing:
 a scalar form on plain int cells (one machine, here), an array form on
 int16 cells with the joints on the first axis and any machines after it
-(:func:`asn.batch.arrays.encode`), and a float64 form (``encode_float``, see
-:mod:`asn.core.config`'s "The float variant").
+(:data:`asn.batch.arrays.ARRAY_ENCODERS`), and a float64 form (``encode_float``, see
+:mod:`asn.core.config`'s "The float variant"). :data:`ENCODER_FORMS` names
+each encoder once, with its size and its scalar and float forms; the
+configuration's choices are its names, and no caller asks which encoder it
+has. The array form sits in :mod:`asn.batch.arrays` (core does not import
+batch) under the same name; a test holds the two tables to the same names.
 
 Inputs are in X's fixed point (XEXP -2: 100 is 1.00), and come in this
 order: the position's inputs joint by joint, then (``goal_inputs``) the
@@ -40,6 +44,7 @@ The encodings, per joint p (a cell), with RANGE = 100 (block 313's
   whatever the position encoder (the velocity's range is the speed limit,
   not the workspace, and two ramps show its sign and size).
 
+>>> from asn.core.config import Config
 >>> encode(Config(), (10, 0, -110))
 [12, 38, 25, 25, 100, 0]
 >>> encode(Config(joints=1, encoder="boxes", boxes=5), (0,))
@@ -50,15 +55,24 @@ The encodings, per joint p (a cell), with RANGE = 100 (block 313's
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from asn.core.config import RANGE, Config
 from asn.core.fixedpoint import cell, clamp, star_slash
+
+if TYPE_CHECKING:  # the configuration names its encoder from this module's table
+    from asn.core.config import Config
 
 __all__ = [
     "ON",
+    "RANGE",
+    "Encoder",
+    "ENCODER_FORMS",
+    "encoder_of",
+    "position_inputs",
     "encode",
     "encode_float",
     "ramps",
@@ -71,6 +85,8 @@ __all__ = [
 ]
 
 ON = 100  # 1.00 in X's fixed point (XEXP -2)
+RANGE = 100
+"""Block 313's `100 CON RANGE ( OF POSITION )`: the workspace is -100..100."""
 _SPAN = 2 * RANGE
 
 
@@ -138,12 +154,16 @@ def velocity_ramps(velocity: Sequence[int], limit: int) -> list[int]:
     return xs
 
 
-def _position_inputs(config: Config, position: Sequence[int]) -> list[int]:
-    if config.encoder == "ramps":
-        return ramps(position)
-    if config.encoder == "boxes":
-        return boxes(position, config.boxes)
-    return tiles(position, config.tilings, config.tiles)
+def position_inputs(config: Config, position: Sequence[int]) -> list[int]:
+    """The inputs of a position (any number of joints) by config's encoder, as cells.
+
+    The agent of :mod:`asn.gym` encodes its observation's cells here.
+
+    >>> from asn.core.config import Config
+    >>> position_inputs(Config(encoder="boxes", boxes=2), (-5, 5))
+    [100, 0, 0, 100]
+    """
+    return encoder_of(config).scalar(config, position)
 
 
 def encode(
@@ -158,10 +178,10 @@ def encode(
     a velocity or acceleration actuator.
     """
     check_parts(config, len(position), goal, velocity, len)
-    xs = _position_inputs(config, position)
+    xs = position_inputs(config, position)
     if config.goal_inputs:
         assert goal is not None  # check_parts refuses None
-        xs += _position_inputs(config, goal)
+        xs += position_inputs(config, goal)
     if config.has_velocity:
         assert velocity is not None  # check_parts refuses None
         xs += velocity_ramps(velocity, config.speed_limit)
@@ -186,19 +206,26 @@ def _rows(values) -> int:
 # -- the float variant (arithmetic="float") -----------------------------------
 
 
-def _float_positions(config: Config, positions: np.ndarray) -> np.ndarray:
-    if config.encoder == "ramps":
-        down = np.clip(0.25 - positions / 75, 0.0, 1.0)
-        up = np.clip(0.25 + positions / 75, 0.0, 1.0)
-        shape = (2 * positions.shape[0],) + positions.shape[1:]
-        return np.stack([down, up], axis=1).reshape(shape)
-    tilings, n = (1, config.boxes) if config.encoder == "boxes" else (config.tilings, config.tiles)
+def _float_ramps(positions: np.ndarray) -> np.ndarray:
+    """SENSE's ramps in float64: clip(0.25 -+ p/75, 0, 1), joint by joint."""
+    down = np.clip(0.25 - positions / 75, 0.0, 1.0)
+    up = np.clip(0.25 + positions / 75, 0.0, 1.0)
+    shape = (2 * positions.shape[0],) + positions.shape[1:]
+    return np.stack([down, up], axis=1).reshape(shape)
+
+
+def _float_tiles(positions: np.ndarray, tilings: int, n: int) -> np.ndarray:
+    """CMAC in float64: the same tiles as :func:`tiles`, 1/T on."""
     t = np.arange(tilings).reshape((1, tilings) + (1,) * (positions.ndim - 1))
     index = np.floor(((positions[:, None] + RANGE) * (n * tilings) - _SPAN * t) / (_SPAN * tilings))
     index = np.clip(index, 0, n - 1)
     slots = np.arange(n).reshape((1, 1, n) + (1,) * (positions.ndim - 1))
     on = (index[:, :, None] == slots) / tilings
     return on.reshape((positions.shape[0] * tilings * n,) + positions.shape[1:])
+
+
+def _float_positions(config: Config, positions: np.ndarray) -> np.ndarray:
+    return encoder_of(config).floats(config, positions)
 
 
 def _float_velocity_ramps(v: np.ndarray, limit: int) -> np.ndarray:
@@ -236,9 +263,66 @@ def encode_float(config: Config, positions, goals=None, velocities=None) -> np.n
     Ramps are clip(0.25 -+ p/75, 0, 1); boxes 1.0 on; tiles 1/T on;
     velocity clip(0.5 -+ v/(2L), 0, 1). Positions may be floats.
 
+    >>> from asn.core.config import Config
     >>> encode_float(Config(joints=1), [3.0]).tolist()
     [0.21, 0.29]
     """
     return inputs_in_order(
         config, positions, goals, velocities, np.float64, _float_positions, _float_velocity_ramps
     )
+
+
+# -- the registry: every encoder once -------------------------------------------
+
+
+@dataclass(frozen=True)
+class Encoder:
+    """One position encoder: the options it reads, its size, its scalar and float forms.
+
+    ``reads`` names the options that size it (in the order a label shows
+    them: "tiles 4x5"); ``size(config)`` is its inputs per joint;
+    ``scalar(config, position)`` its inputs as cells (:func:`position_inputs`);
+    ``floats(config, positions)`` its float64 inputs of positions (joints, ...).
+    """
+
+    reads: tuple[str, ...]
+    size: Callable[[Config], int]
+    scalar: Callable[[Config, Sequence[int]], list[int]]
+    floats: Callable[[Config, np.ndarray], np.ndarray]
+
+    def sizes(self, config: Config) -> dict[str, int]:
+        """The options this encoder reads, with config's values.
+
+        >>> from asn.core.config import Config
+        >>> ENCODER_FORMS["tiles"].sizes(Config()), ENCODER_FORMS["ramps"].sizes(Config())
+        ({'tilings': 4, 'tiles': 5}, {})
+        """
+        return {name: getattr(config, name) for name in self.reads}
+
+
+ENCODER_FORMS: dict[str, Encoder] = {
+    "ramps": Encoder(
+        (),
+        lambda config: 2,
+        lambda config, position: ramps(position),
+        lambda config, positions: _float_ramps(positions),
+    ),
+    "boxes": Encoder(
+        ("boxes",),
+        lambda config: config.boxes,
+        lambda config, position: boxes(position, config.boxes),
+        lambda config, positions: _float_tiles(positions, 1, config.boxes),
+    ),
+    "tiles": Encoder(
+        ("tilings", "tiles"),
+        lambda config: config.tilings * config.tiles,
+        lambda config, position: tiles(position, config.tilings, config.tiles),
+        lambda config, positions: _float_tiles(positions, config.tilings, config.tiles),
+    ),
+}
+"""Every encoder by name, block 313's ramps first (the configuration's choices)."""
+
+
+def encoder_of(config: Config) -> Encoder:
+    """The forms of config's encoder."""
+    return ENCODER_FORMS[config.encoder]

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from asn.core.actuators import act_float
+from asn.core.actuators import act_float, actuator_of
 from asn.core.config import Config
 
 __all__ = ["greedy_run", "greedy_distance"]
@@ -43,7 +43,7 @@ def greedy_run(config: Config, starts, goal, steps: int, stepsize: int = 1) -> n
 
 def _step(config: Config, p, v, g, stepsize: int):
     """One greedy step: per joint, the action whose next position is nearest the goal."""
-    if config.actuator == "variable":
+    if actuator_of(config).by_activation:  # the move is the activation itself
         gap = np.clip(g - p, -config.max_step, config.max_step) / stepsize
         return act_float(config, p, v, np.sign(gap), gap, stepsize)
     tried = [act_float(config, p, v, np.full_like(p, y), None, stepsize) for y in CHOICES]

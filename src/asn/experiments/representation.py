@@ -33,6 +33,7 @@ import numpy as np
 from asn.batch.arrays import encode as encode_array
 from asn.census import APPENDIX_A, Session
 from asn.core.config import RANGE, Config
+from asn.core.encoders import ENCODER_FORMS
 from asn.core.fixedpoint import N_STATES
 from asn.experiments.common import (
     Task,
@@ -96,16 +97,15 @@ CURVE_EVERY = 50
 
 
 def label(encoder: str, sizes: dict) -> str:
-    """A short name: "ramps", "boxes 5", "tiles 4x5".
+    """A short name: "ramps", "boxes 5", "tiles 4x5" (the sizes its encoder reads).
 
     >>> label("tiles", {"tilings": 4, "tiles": 5}), label("boxes", {"boxes": 3})
     ('tiles 4x5', 'boxes 3')
+    >>> label("ramps", {})
+    'ramps'
     """
-    if encoder == "boxes":
-        return f"boxes {sizes['boxes']}"
-    if encoder == "tiles":
-        return f"tiles {sizes['tilings']}x{sizes['tiles']}"
-    return encoder
+    shown = "x".join(str(sizes[name]) for name in ENCODER_FORMS[encoder].reads)
+    return f"{encoder} {shown}" if shown else encoder
 
 
 def goals_of(rnds) -> np.ndarray:
@@ -155,7 +155,7 @@ def _cases(arithmetic: str) -> list[tuple[str, Config, str, int]]:
         for encoder, sizes in ENCODINGS:
             config = Config.from_options(encoder=encoder, arithmetic=a, **sizes)
             cases.append((a, config, "as given", SESSION.c))
-            if encoder != "ramps":
+            if encoder != Config().encoder:  # scaled to the 1982 ramps: not the ramps
                 cases.append((a, config, "scaled", scaled_c(config)))
     return cases
 
@@ -214,11 +214,7 @@ def run(
 
 
 def _sizes(config: Config) -> dict:
-    if config.encoder == "boxes":
-        return {"boxes": config.boxes}
-    if config.encoder == "tiles":
-        return {"tilings": config.tilings, "tiles": config.tiles}
-    return {}
+    return ENCODER_FORMS[config.encoder].sizes(config)
 
 
 def _order(rows: list[dict]) -> list[dict]:
