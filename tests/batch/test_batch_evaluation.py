@@ -17,7 +17,7 @@ import random
 import numpy as np
 import pytest
 
-from asn.batch.general import GeneralBatch
+from asn.batch import Batch
 from support.general_lanes import batch, machines, random_options, random_run
 from support.learning_lanes import assert_same_learning, learning_options, run_both
 
@@ -28,7 +28,7 @@ def test_random_configurations_fixed(seed):
     options = learning_options(rng, random_options(rng))
     run = random_run(rng, options, rng.randint(1, 4))
     b = batch(run, options, chunk=rng.choice([1, 2, 4096]))
-    assert isinstance(b, GeneralBatch)
+    assert isinstance(b, Batch)
     ms = machines(run, options)
     assert_same_learning(b, ms)
     run_both(b, ms, rng.randint(1, 40))

@@ -19,10 +19,9 @@ import numpy as np
 import pytest
 
 from asn import Machine
-from asn.batch.arrays import cell_gauss_table, dist_table
-from asn.batch.general import GeneralBatch
-from asn.batch.lane1982 import Lane1982
 from asn.batch import Batch
+from asn.batch.arrays import cell_gauss_table, dist_table
+from asn.batch.lane1982 import Lane1982
 from asn.core.fixedpoint import Random
 from support.general_lanes import (
     assert_same,
@@ -229,7 +228,7 @@ def test_the_1982_configuration_keeps_the_fast_path(options):
 
 def test_every_other_configuration_is_general():
     b = Batch([1], goal_inputs=True)
-    assert type(b) is GeneralBatch and isinstance(b, Batch) and len(b) == 1
+    assert type(b) is Batch and isinstance(b, Batch) and len(b) == 1
     assert b.config.inputs == 12
 
 

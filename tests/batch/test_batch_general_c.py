@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from asn import Machine
-from asn.batch.general import GeneralBatch
+from asn.batch import Batch
 
 OPTIONS = {"encoder": "boxes", "boxes": 4}
 RNDS = list(range(100, 164))
@@ -18,7 +18,7 @@ RNDS = list(range(100, 164))
 
 @pytest.mark.parametrize("c", [1, -1, 32, 73, 99, 0])
 def test_a_chunk_wide_c_updates_as_machine(c):
-    b = GeneralBatch(RNDS, (60, -70, 80), c=c, std=200, **OPTIONS)
+    b = Batch(RNDS, (60, -70, 80), c=c, std=200, **OPTIONS)
     b.init()
     b.steps(40)
     expected = []

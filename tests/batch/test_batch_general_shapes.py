@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from asn import Machine
-from asn.batch.general import GeneralBatch
+from asn.batch import Batch
 
 OPTIONS = {"encoder": "boxes", "boxes": 4}
 STARTS = [[10, -20, 30], [-40, 50, -60]]
@@ -30,7 +30,7 @@ def machine(rnd, start=(0, 0, 0), goal=(0, 0, 0)):
     ],
 )
 def test_the_machine_count_and_each_machine(rnd, start, goal, n):
-    b = GeneralBatch(rnd, start, goal, **OPTIONS)
+    b = Batch(rnd, start, goal, **OPTIONS)
     assert len(b) == n
     rnds = np.broadcast_to(rnd, (n,))
     starts = np.broadcast_to(np.zeros(3, int) if start is None else start, (n, 3))
@@ -65,12 +65,12 @@ def test_impossible_shapes_are_refused(rnd, start, goal, message):
         .replace("[", r"\[")
         .replace("]", r"\]"),
     ):
-        GeneralBatch(rnd, start, goal, **OPTIONS)
+        Batch(rnd, start, goal, **OPTIONS)
 
 
 @pytest.mark.parametrize("bad", [[1, 2], [[1, 2, 3]] * 3, [[[1, 2, 3]]]])
 def test_move_to_and_set_goal_refuse_a_wrong_shape_and_change_nothing(bad):
-    b = GeneralBatch([1, 2], STARTS, STARTS[::-1], **OPTIONS)
+    b = Batch([1, 2], STARTS, STARTS[::-1], **OPTIONS)
     before = (b.position.copy(), b.goal.copy(), b.payoff.copy())
     with pytest.raises(ValueError, match="must have shape"):
         b.move_to(bad)
@@ -81,7 +81,7 @@ def test_move_to_and_set_goal_refuse_a_wrong_shape_and_change_nothing(bad):
 
 
 def test_move_to_and_set_goal_wrap_as_machine():
-    b = GeneralBatch([1, 2], (0, 0, 0), **OPTIONS)
+    b = Batch([1, 2], (0, 0, 0), **OPTIONS)
     b.set_goal([[40000, 0, -1], [0, 65537, 0]])
     b.move_to([[-40000, 1, 2], [3, 4, 70000]])
     for k, (goal, start) in enumerate(
@@ -94,7 +94,7 @@ def test_move_to_and_set_goal_wrap_as_machine():
 
 
 def test_one_weight_matrix_goes_to_every_machine_wrapped():
-    b = GeneralBatch([1, 2, 3], STARTS[0], **OPTIONS)
+    b = Batch([1, 2, 3], STARTS[0], **OPTIONS)
     cells, inputs = b.weights.shape[1:]
     w = np.arange(cells * inputs).reshape(cells, inputs) * 3000 - 20000  # some past a cell
     b.weights = w
@@ -106,7 +106,7 @@ def test_one_weight_matrix_goes_to_every_machine_wrapped():
 
 
 def test_a_weight_matrix_per_machine():
-    b = GeneralBatch([1, 2], STARTS[0], **OPTIONS)
+    b = Batch([1, 2], STARTS[0], **OPTIONS)
     cells, inputs = b.weights.shape[1:]
     w = np.stack([np.full((cells, inputs), 5), np.full((cells, inputs), -5)])
     b.weights = w
@@ -134,8 +134,8 @@ def test_more_rows_than_machines_is_one_line_for_either_batch(options):
 
 def test_a_chunk_below_one_is_refused():
     with pytest.raises(ValueError, match="^chunk must be at least 1$"):
-        GeneralBatch([1, 2], STARTS, chunk=0, **OPTIONS)
-    assert len(GeneralBatch([1, 2], STARTS, chunk=1, **OPTIONS)) == 2
+        Batch([1, 2], STARTS, chunk=0, **OPTIONS)
+    assert len(Batch([1, 2], STARTS, chunk=1, **OPTIONS)) == 2
 
 
 @pytest.mark.parametrize(
@@ -172,17 +172,17 @@ def test_a_chunk_below_one_is_refused():
     ],
 )
 def test_the_learning_and_hidden_arrays_are_there_only_when_configured(options, shapes):
-    b = GeneralBatch([1, 2], STARTS, **options)
+    b = Batch([1, 2], STARTS, **options)
     for name, shape in shapes.items():
         assert getattr(b, name).shape == shape, name
 
 
 def test_zero_net_zeroes_both_layers_and_the_learned_state():
     options = {**OPTIONS, "trace": 50, "critic": True, "evaluation": "delayed", "delay": 2}
-    b = GeneralBatch([1, 2], STARTS, **options)
+    b = Batch([1, 2], STARTS, **options)
     b.init()
     b.steps(30)
-    layered = GeneralBatch([1, 2], STARTS, **{**OPTIONS, "hidden": 2})
+    layered = Batch([1, 2], STARTS, **{**OPTIONS, "hidden": 2})
     layered.init()
     layered.steps(30)
     assert b.weights.any() and b.eligibility.any() and b.critic_weights.any()
@@ -207,7 +207,7 @@ def test_zero_net_zeroes_both_layers_and_the_learned_state():
 
 def test_move_to_leaves_the_arm_at_rest():
     options = {**OPTIONS, "actuator": "velocity"}
-    b = GeneralBatch([1, 2], STARTS, **options)
+    b = Batch([1, 2], STARTS, **options)
     b.init()
     b.steps(10)
     assert b.velocity.any()
@@ -220,14 +220,14 @@ def test_move_to_leaves_the_arm_at_rest():
 
 
 def test_steps_records_nothing_unless_asked():
-    b = GeneralBatch([1, 2], STARTS, **OPTIONS)
+    b = Batch([1, 2], STARTS, **OPTIONS)
     assert b.steps(4) is None
     out = b.steps(4, every=2)
     assert out["payoff"].shape == (2, 2)
 
 
 def test_a_per_machine_value_must_be_one_dimensional():
-    b = GeneralBatch([1, 2], STARTS, **OPTIONS)
+    b = Batch([1, 2], STARTS, **OPTIONS)
     with pytest.raises(
         ValueError, match=r"^expected a scalar or one value per machine, got \(1, 2\)$"
     ):

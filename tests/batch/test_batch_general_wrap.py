@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from asn import Machine
-from asn.batch.general import GeneralBatch
+from asn.batch import Batch
 
 START = (10, -20, 30)
 SIGNS = np.array([-100, 100, 0])  # each cell's weights: Y -1, +1, 0
@@ -41,7 +41,7 @@ def machine_weights(options, r, c):
 def test_a_wrapped_product_updates_as_machine(options, r, c):
     expected, y = machine_weights(options, r, c)
     assert list(y) == [-100, 100, 0]  # every sign is there
-    b = GeneralBatch([0, 1], START, c=c, std=0, stepsize=0, **options)
+    b = Batch([0, 1], START, c=c, std=0, stepsize=0, **options)
     b.weights = np.repeat(SIGNS[:, None], b.weights.shape[2], axis=1)
     b.old_payoff = b.payoff + r
     b.steps(1)
@@ -62,7 +62,7 @@ def test_the_wrap_is_what_moves_the_minus_cell_up():
 def test_lanes_with_and_without_a_wrap_in_one_chunk(r):
     """Machines in one chunk, one R wrapping and one not, each as its Machine."""
     options = {"encoder": "tiles", "tilings": 25}
-    b = GeneralBatch([0, 1, 2], START, c=100, std=0, stepsize=0, **options)
+    b = Batch([0, 1, 2], START, c=100, std=0, stepsize=0, **options)
     b.weights = np.repeat(SIGNS[:, None], b.weights.shape[2], axis=1)
     rs = np.array([r, 5, -300])
     b.old_payoff = b.payoff + rs
@@ -75,7 +75,7 @@ def test_lanes_with_and_without_a_wrap_in_one_chunk(r):
 def test_a_wrap_with_a_c_for_each_machine(options, r):
     """C differing across the chunk (no shared fraction): `C 10000 */` per machine."""
     cs = [100, 3, -7000]
-    b = GeneralBatch([0, 1, 2], START, c=cs, std=0, stepsize=0, **options)
+    b = Batch([0, 1, 2], START, c=cs, std=0, stepsize=0, **options)
     b.weights = np.repeat(SIGNS[:, None], b.weights.shape[2], axis=1)
     b.old_payoff = b.payoff + r
     b.steps(1)

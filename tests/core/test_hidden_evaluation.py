@@ -22,7 +22,7 @@ import random
 import pytest
 
 from asn import Machine
-from asn.batch.general import GeneralBatch
+from asn.batch import Batch
 from asn.core.config import Config
 from asn.core.plant import FloatArm
 from asn.shell.repl import Output, run_lines
@@ -240,7 +240,7 @@ def _run_and_compare(seed: int, arithmetic: str) -> None:
     options = hidden_schedule_options(rng, arithmetic)
     run = random_run(rng, options, rng.randint(1, 5))
     b = batch(run, options, chunk=rng.choice([1, 2, 3, 4096]))
-    assert isinstance(b, GeneralBatch)
+    assert isinstance(b, Batch)
     ms = machines(run, options)
     for n in (rng.randint(150, 300), rng.randint(1, 20)):  # the state carries over
         b.steps(n)
@@ -258,7 +258,7 @@ def test_the_float_payoff_squares_as_the_batch_does():
     arm.set_goal(-42, 3)
     arm.move_to(2532.1736, 10.5)
     assert arm.eval() == d * d + 7.5 * 7.5
-    b = GeneralBatch([1], (0, 0), (-42, 3), joints=2, arithmetic="float")
+    b = Batch([1], (0, 0), (-42, 3), joints=2, arithmetic="float")
     b._pos[...] = [[2532.1736], [10.5]]
     b.eval()
     assert b.payoff[0] == arm.eval()
@@ -418,7 +418,7 @@ def test_a_hidden_layer_with_traces_is_built_and_saved(learning, tmp_path):
     m = Machine(hidden=4, **learning)
     assert len(m.learning.he) == 4 and all(len(row) == m.config.inputs for row in m.learning.he)
     assert len(m.learning.e) == 3 and all(len(row) == 4 for row in m.learning.e)
-    b = GeneralBatch([1, 2], (10, 10, 10), hidden=3, **learning)
+    b = Batch([1, 2], (10, 10, 10), hidden=3, **learning)
     assert b.hidden_eligibility.shape == (2, 3, 6) and b.eligibility.shape == (2, 3, 3)
     m.move_to(20, 20, 20)
     m.steps(5)
@@ -555,7 +555,7 @@ def test_a_zero_action_adds_nothing_to_either_trace(arithmetic):
     """STD 0 and zero weights: every S + noise is 0, so every Y is 0 and the
     traces stay 0 (x y is 0 however large x is), in the batch as in Machine."""
     options = {"hidden": 3, "trace": 40, "arithmetic": arithmetic}
-    b = GeneralBatch([5, 6], (30, -30, 30), std=0, **options)
+    b = Batch([5, 6], (30, -30, 30), std=0, **options)
     b.steps(3)
     m = Machine(5, std=0, **options)
     m.move_to(30, -30, 30)

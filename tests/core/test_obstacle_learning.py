@@ -6,7 +6,7 @@ import random
 import pytest
 
 from asn import Machine
-from asn.batch.general import GeneralBatch
+from asn.batch import Batch
 from support.general_lanes import batch, machines, random_options, random_run
 from support.learning_lanes import assert_same_learning, learning_options, run_both
 
@@ -57,7 +57,7 @@ def test_the_float_goal_region_sees_fractional_positions():
         "goal_radius": 5,
     }
     rnds = list(range(1, 257))
-    b = GeneralBatch(rnds, (5, -5, 5), stepsize=1, **options)
+    b = Batch(rnds, (5, -5, 5), stepsize=1, **options)
     b.init()
     ms = []
     for rnd in rnds:

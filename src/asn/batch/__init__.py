@@ -3,7 +3,7 @@
 Ports no block of its own: its modules do. :mod:`~asn.batch.arrays` holds
 each listing word over arrays once (cells, `*/` and `*E`, the GAUSS and
 DIST tables, SENSE, CELLNC, ACT with the obstacle, EVAL, REINF,
-UPDATE-WS, the recording); :class:`Batch` (:mod:`~asn.batch.general`)
+UPDATE-WS, the recording); :class:`Batch` (:mod:`~asn.batch.batch`)
 holds N machines' state and steps them on the lane its configuration
 names: the 1982 lane (:mod:`~asn.batch.lane1982`, the census's fast path)
 or the general lanes (:mod:`~asn.batch.general`,
@@ -15,6 +15,6 @@ machine by machine.
 ([45974], 'FixedLane')
 """
 
-from asn.batch.general import Batch, engine
+from asn.batch.batch import Batch, engine
 
 __all__ = ["Batch", "engine"]

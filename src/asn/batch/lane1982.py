@@ -70,7 +70,7 @@ class Lane1982(arrays.LaneArrays):
         for name in _COPIED:
             setattr(self, name, getattr(b, "_" + name)[..., lo:hi].copy())
         self.config = b.config
-        self.sgn = np.floor_divide(b._y[:, lo:hi], arrays.ON).astype(_I16)  # Y / 1.00
+        self.sgn = np.floor_divide(b.array("y")[:, lo:hi], arrays.ON).astype(_I16)  # Y / 1.00
         self.q = np.empty((NUM_CELLS, k), _I16)
         self.e = np.empty((3, k), _I16)
         self.vel = np.zeros((3, k), _I16)  # the 1982 arm is always at rest
@@ -88,7 +88,7 @@ class Lane1982(arrays.LaneArrays):
     def store(self, b, lo: int, hi: int) -> None:
         for name in _STORED:
             np.copyto(getattr(b, "_" + name)[..., lo:hi], getattr(self, name))
-        np.multiply(self.sgn, arrays.ON, out=b._y[:, lo:hi])
+        np.multiply(self.sgn, arrays.ON, out=b.array("y")[:, lo:hi])
 
     # -- STEPS' loop body (block 317) ----------------------------------------
     def run(self, n: int, every: int, out, lo: int, hi: int) -> None:
