@@ -74,3 +74,40 @@ def test_an_impossible_combination_is_a_usage_error(capsys):
     assert "critic_kind 'payoff' needs critic=True" in capsys.readouterr().err
     both = p.parse_args(["--critic", "--critic-kind", "payoff", "--step-cost", "3"])
     assert config_from(p, both) == Config(critic=True, critic_kind="payoff", step_cost=3)
+
+
+def test_asn_sweep_takes_every_option_but_joints():
+    from asn.commands import sweep
+
+    actions = {a.dest for a in sweep.parser()._actions}
+    assert {o.name for o in OPTIONS} - actions == {"joints"}
+
+
+SWEEP = ["--count", "2", "--learn-steps", "10", "--frozen-steps", "8", "--c", "100", "--std", "200"]
+
+
+def test_asn_sweep_runs_the_configuration_its_options_name(tmp_path):
+    import json
+
+    from asn.commands import sweep
+
+    documents = {}
+    for name, extra in (("1982", []), ("boxes", ["--encoder", "boxes", "--boxes", "7"])):
+        path = tmp_path / f"{name}.json"
+        argv = [*SWEEP, "--workers", "1", "--no-progress", "--json", str(path), *extra]
+        assert sweep.main(argv) == 0
+        documents[name] = json.loads(path.read_text())
+    session = documents["boxes"]["points"][0]["session"]
+    assert session["config"] == Config(encoder="boxes", boxes=7).to_dict()
+    assert "config" not in documents["1982"]["points"][0]["session"]
+    learned = [documents[n]["points"][0]["learn"] for n in documents]
+    assert learned[0] != learned[1]
+
+
+def test_asn_sweep_refuses_an_impossible_combination(capsys):
+    from asn.commands import sweep
+
+    with pytest.raises(SystemExit) as stopped:
+        sweep.main([*SWEEP, "--critic-kind", "payoff"])
+    assert stopped.value.code == 2
+    assert "critic_kind 'payoff' needs critic=True" in capsys.readouterr().err

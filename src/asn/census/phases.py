@@ -41,7 +41,7 @@ StepCounter = Callable[[int], None]
 
 def session_batch(rnds, session: Session = APPENDIX_A) -> Batch:
     """Phase 1: a machine per RND state, R set, MOVE-TO, INIT."""
-    b = Batch(rnds, session.start, c=session.c, std=session.std, r=session.r)
+    b = Batch(rnds, session.start, c=session.c, std=session.std, r=session.r, config=session.config)
     b.init()
     return b
 

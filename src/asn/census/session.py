@@ -18,6 +18,8 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
+from asn.core.config import Config
+
 FROZEN_STARTS = ((50, 20, -70), (-80, 5, -65), (10, 70, -55), (60, 60, 60), (70, -2, -55))
 APPENDIX_A_ENDS = ((0, 2, -3), (0, 3, -3), (0, 2, -3), (0, 2, -3), (0, 3, -3))
 TAIL = 8  # positions kept at the end of a frozen run
@@ -32,7 +34,9 @@ class Session:
     runs to the last); `c` and `std` the learning phase's C and STD, cells;
     each frozen run is `frozen_steps` STEPS (at least :data:`TAIL`) from one
     of `frozen_starts`; `r` is R before INIT; with `curve_every` > 0 the
-    census records the payoff every `curve_every` learning steps.
+    census records the payoff every `curve_every` learning steps; `config`
+    is the machines' configuration (the 1982 program's by default; its
+    starts are three joints).
     """
 
     start: tuple[int, ...] = (10, 10, 10)
@@ -43,6 +47,7 @@ class Session:
     frozen_steps: int = 100
     r: int = 13
     curve_every: int = 0
+    config: Config = Config()
 
     def __post_init__(self) -> None:
         learn_steps = tuple(int(n) for n in self.learn_steps)
@@ -64,8 +69,14 @@ class Session:
             object.__setattr__(self, name, value)  # frozen: set once, here
 
     def as_dict(self) -> dict[str, Any]:
-        """The session as plain JSON (curve_every, a recording choice, left out)."""
-        return {
+        """The session as plain JSON (curve_every, a recording choice, left out;
+        the configuration only when it is not the 1982 program's).
+
+        >>> "config" in APPENDIX_A.as_dict(), APPENDIX_A.replace(
+        ...     config=Config(encoder="boxes")).as_dict()["config"]["encoder"]
+        (False, 'boxes')
+        """
+        out = {
             "start": list(self.start),
             "learn_steps": list(self.learn_steps),
             "c": self.c,
@@ -74,6 +85,9 @@ class Session:
             "frozen_steps": self.frozen_steps,
             "r": self.r,
         }
+        if self.config != Config():
+            out["config"] = self.config.to_dict()
+        return out
 
     def steps_per_run(self) -> int:
         """Steps one machine runs: learning to the last checkpoint, then the frozen runs."""

@@ -1,7 +1,10 @@
 """`asn sweep [...]`: the census over a grid of C and STD, as a table or JSON.
 
 Over :func:`asn.census.sweep`, :func:`asn.census.summarize` and
-:func:`asn.census.format_sweep`.
+:func:`asn.census.format_sweep`. The general core's options
+(:data:`asn.core.config.OPTIONS`, all but ``joints``: the session's starts
+are three joints) change the machines' configuration; none given is the 1982
+program, the document then as it always was.
 """
 
 from __future__ import annotations
@@ -10,9 +13,13 @@ import argparse
 from collections.abc import Sequence
 
 from asn.census import APPENDIX_A, VERSION, format_sweep, summarize, sweep
-from asn.commands.arguments import cells, states_from
+from asn.commands.arguments import add_option_arguments, cells, config_from, states_from
 from asn.commands.jobs import add_job_arguments, run_job
 from asn.commands.parser import Parser
+from asn.core.config import OPTIONS
+
+SWEPT_OPTIONS = tuple(option.name for option in OPTIONS if option.name != "joints")
+"""The options `asn sweep` takes: every one but joints (the session's starts are three)."""
 
 
 def parser() -> argparse.ArgumentParser:
@@ -37,14 +44,18 @@ def parser() -> argparse.ArgumentParser:
         help="values of STD (default: 20,200)",
     )
     add_job_arguments(p)
+    add_option_arguments(p, SWEPT_OPTIONS)
     return p
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """`asn sweep [...]`: the census at each (C, STD); the exit status."""
-    args = parser().parse_args(argv)
+    p = parser()
+    args = p.parse_args(argv)
     states = states_from(args)
-    base = APPENDIX_A.replace(learn_steps=args.learn_steps, frozen_steps=args.frozen_steps)
+    base = APPENDIX_A.replace(
+        learn_steps=args.learn_steps, frozen_steps=args.frozen_steps, config=config_from(p, args)
+    )
 
     def job(executor, progress):
         points = sweep(

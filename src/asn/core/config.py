@@ -151,12 +151,10 @@ __all__ = [
     "RANGE",
     "CELL_MIN",
     "CELL_MAX",
-    "VELOCITY_ACTUATORS",
 ]
 
 ENCODERS = tuple(ENCODER_FORMS)  # ("ramps", "boxes", "tiles"): asn.core.encoders' table
 ACTUATORS = tuple(ACTUATOR_FORMS)  # increment, variable, velocity, acceleration
-VELOCITY_ACTUATORS = tuple(name for name, mode in ACTUATOR_FORMS.items() if mode.velocity)
 ARITHMETICS = ("fixed", "float")
 EVALUATIONS = ("every-step", "every", "goal", "delayed")
 CRITIC_KINDS = ("ace", "payoff")
@@ -263,7 +261,7 @@ OPTIONS: tuple[Option, ...] = (
     Option(
         "critic_kind",
         "CRITIC-KIND",
-        "BSA83's ACE, or the payoff critic (with CRITIC 1)",
+        "BSA83's ACE, or the payoff critic (with the critic on)",
         choices=CRITIC_KINDS,
         names=("ACE", "PAYOFF"),
     ),
