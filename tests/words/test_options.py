@@ -173,3 +173,16 @@ def test_help_options_shows_the_values_in_80_columns():
         "  OBSTACLE       20 30 -40 40 -40 40 lo1 hi1 .. lon hin !OBSTACLE, or",
         "                                     NO-OBSTACLE",
     ]
+
+
+def test_the_config_checks_integers_then_choices_then_flags():
+    # two bad values: the message names the first kind in that order
+    cases = [
+        ({"encoder": "cubes", "joints": 9}, "joints must be an integer in 1..8, not 9"),
+        ({"critic": 2, "actuator": "jet"}, "actuator must be one of 'increment', "),
+        ({"goal_inputs": 1, "step_cost": -1}, "step_cost must be an integer in 0..100, not -1"),
+    ]
+    for options, message in cases:
+        with pytest.raises(ValueError) as told:
+            Config(**options)
+        assert str(told.value).startswith(message)
