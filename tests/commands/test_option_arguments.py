@@ -111,3 +111,19 @@ def test_asn_sweep_refuses_an_impossible_combination(capsys):
         sweep.main([*SWEEP, "--critic-kind", "payoff"])
     assert stopped.value.code == 2
     assert "critic_kind 'payoff' needs critic=True" in capsys.readouterr().err
+
+
+def test_the_help_names_each_options_values_and_meaning():
+    import re
+
+    wrapped = re.sub(r"-\s+", "-", parser().format_help())  # argparse breaks after a hyphen
+    text = " ".join(wrapped.split())
+    for option in OPTIONS:
+        flag = "--" + option.name.replace("_", "-")
+        if option.bounds:
+            least, greatest = option.bounds
+            assert f"{flag} N {least}..{greatest}: {option.help}" in text
+        elif option.choices:
+            assert f"{flag} {{{','.join(option.choices)}}} {option.help}" in text
+        else:
+            assert f"{flag} {option.help}" in text

@@ -43,9 +43,7 @@ def settable(option) -> list[tuple[int, object]]:
 ROWS = [(option, n, value) for option in OPTIONS for n, value in settable(option)]
 
 
-@pytest.mark.parametrize(
-    "option, n, value", ROWS, ids=[f"{o.word}={n}" for o, n, _ in ROWS]
-)
+@pytest.mark.parametrize("option, n, value", ROWS, ids=[f"{o.word}={n}" for o, n, _ in ROWS])
 def test_every_option_is_set_from_the_shell_and_read_back(option, n, value):
     f = shell(NEEDS.get(option.name, ""))
     f.interpret(f"{n} {option.word} ! {option.word} ?")

@@ -162,8 +162,8 @@ def add_option_arguments(
             group.add_argument(flag, choices=option.choices, help=option.help)
         elif option.kind == "flag":
             group.add_argument(flag, action="store_const", const=True, help=option.help)
-        else:
-            least, greatest = option.bounds or (0, 0)
+        elif option.bounds is not None:
+            least, greatest = option.bounds
             group.add_argument(
                 flag,
                 type=option_value(option),

@@ -419,10 +419,16 @@ def _help_lines(option: Option, value: Any) -> list[str]:
         text = f"one of {' '.join(option.names)}"
     else:
         shown, width = str(int(value)), 6
-        least, greatest = option.bounds or (0, 1)
-        allowed = "0 or 1" if option.kind == "flag" else f"{least}..{greatest}"
-        text = f"{allowed}: {option.help}"
+        text = f"{_allowed(option)}: {option.help}"
     return _wrapped(f"  {option.word:<{_WORD_COLUMN}}{shown:<{width}}", text)
+
+
+def _allowed(option: Option) -> str:
+    """What a number or a flag may be: "1..8", "0 or 1"."""
+    if option.bounds is None:
+        return "0 or 1"
+    least, greatest = option.bounds
+    return f"{least}..{greatest}"
 
 
 def _wrapped(lead: str, text: str) -> list[str]:
