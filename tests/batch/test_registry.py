@@ -119,3 +119,19 @@ def test_the_activation_is_needed_where_a_mode_is_driven_by_it():
                 actuators.act_float(config, [0.0], None, [1.0])
         else:
             assert actuators.act(config, (0,), None, (100,))[0] == (1,)
+
+
+@pytest.mark.parametrize(
+    "actuator, velocity, by_activation, inputs",
+    [
+        ("increment", False, False, 6),
+        ("variable", False, True, 6),
+        ("velocity", True, False, 12),
+        ("acceleration", True, False, 12),
+    ],
+)
+def test_what_each_mode_carries_and_reads(actuator, velocity, by_activation, inputs):
+    # the velocity modes carry a velocity, and two velocity ramps per joint end X
+    mode = ACTUATOR_FORMS[actuator]
+    assert (mode.velocity, mode.by_activation) == (velocity, by_activation)
+    assert Config(actuator=actuator).inputs == inputs
