@@ -3,7 +3,7 @@
 Ports no block of its own: its modules do. :mod:`~asn.batch.arrays` holds
 each listing word over arrays once (on the cells floor's `*/`, `*E` and
 GAUSS and DIST tables, :mod:`asn.cells`: SENSE, CELLNC, ACT with the obstacle, EVAL, REINF,
-UPDATE-WS, the recording); :class:`Batch` (:mod:`~asn.batch.general`)
+UPDATE-WS, the recording); :class:`Batch` (:mod:`~asn.batch.batch`)
 holds N machines' state and steps them on the lane its configuration
 names: the 1982 lane (:mod:`~asn.batch.lane1982`, the census's fast path)
 or the general lanes (:mod:`~asn.batch.general`,
@@ -23,7 +23,7 @@ plainest instruction set).
 True
 """
 
-from asn.batch.general import Batch, engine
+from asn.batch.batch import Batch, engine
 from asn.cells.compiled import engine as step_engine
 
 __all__ = ["Batch", "engine", "step_engine"]
