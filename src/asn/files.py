@@ -32,6 +32,16 @@ STALE_AGE = 60.0
 """Seconds after which a temporary file that names no writer counts as left behind."""
 
 
+def same_file(a: str | os.PathLike, b: str | os.PathLike) -> bool:
+    """Whether `a` and `b` name one file: the same inode when both exist (a
+    link, a hard link), else the same path once symlinks are resolved (a
+    file not made yet)."""
+    try:
+        return os.path.samefile(a, b)
+    except (OSError, ValueError):
+        return os.path.realpath(a) == os.path.realpath(b)
+
+
 class FileWriteError(OSError):
     """A file could not be written: `cannot write PATH: REASON`, one line.
 
@@ -205,8 +215,9 @@ class GrowingFile:
         with contextlib.suppress(OSError):
             os.unlink(self.part)
 
-    def close(self) -> None:
-        """Write the rest and rename `NAME.part` over NAME; FileWriteError if not."""
+    def close(self, *, keep_part: bool = False) -> None:
+        """Write the rest and rename `NAME.part` over NAME (with `keep_part`,
+        leave it `NAME.part`, NAME untouched); FileWriteError if not."""
         if self._fd is None:
             return
         try:
@@ -215,6 +226,8 @@ class GrowingFile:
         finally:
             fd, self._fd = self._fd, None
             os.close(fd)
+        if keep_part:
+            return
         try:
             os.replace(self.part, self.target)
         except OSError as e:

@@ -95,6 +95,8 @@ CORRUPTIONS = [
     ("a list", lambda d: "[1, 2, 3]"),
     ("wrong format", lambda d: json.dumps(dict(d, format="pickle"))),
     ("wrong version", lambda d: json.dumps(dict(d, version=99))),
+    ("a bool for the version", lambda d: json.dumps(dict(d, version=True))),
+    ("a float for the version", lambda d: json.dumps(dict(d, version=1.0))),
     ("rnd too big", lambda d: json.dumps(dict(d, rnd=70000))),
     ("cell out of range", lambda d: json.dumps(dict(d, c=40000))),
     ("float", lambda d: json.dumps(dict(d, std=2.5))),
@@ -121,6 +123,37 @@ def test_corrupt_files_are_refused_with_one_line(tmp_path, name, corrupt):
         Machine.restore(path)
     message = str(info.value)
     assert message and "\n" not in message
+
+
+def test_a_bool_is_not_a_version(tmp_path):
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(dict(_valid(tmp_path), version=True)))
+    with pytest.raises(StateFileError, match="unsupported version True"):
+        Machine.restore(path)
+
+
+@pytest.mark.skipif(
+    os.stat(os.path.dirname(os.path.realpath(os.devnull))).st_dev == os.stat(os.sep).st_dev,
+    reason="no devices' folder of its own here",
+)
+@pytest.mark.parametrize("name", ["full.json", "asn-test-machine.json"])
+def test_a_save_into_the_devices_folder_is_refused_and_makes_nothing(name):
+    devices = os.path.dirname(os.path.realpath(os.devnull))
+    path = os.path.join(devices, name)
+    before = set(os.listdir(devices))
+    with pytest.raises(StateFileError, match=f"cannot save into {devices}: it holds devices"):
+        Machine(2).save(path)
+    assert set(os.listdir(devices)) == before
+
+
+def test_a_save_through_a_link_into_the_devices_folder_is_refused(tmp_path):
+    devices = os.path.dirname(os.path.realpath(os.devnull))
+    if os.stat(devices).st_dev == os.stat(os.sep).st_dev:
+        pytest.skip("no devices' folder of its own here")
+    (tmp_path / "dev").symlink_to(devices)
+    with pytest.raises(StateFileError, match="holds devices"):
+        Machine(2).save(tmp_path / "dev" / "m.json")
+    assert not os.path.exists(os.path.join(devices, "m.json"))
 
 
 def test_missing_and_oversized_files(tmp_path):

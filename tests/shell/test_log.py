@@ -320,3 +320,49 @@ def test_the_signal_handlers_are_the_callers_again_after_a_logged_session(tmp_pa
     before = {n: signal.getsignal(n) for n in (signal.SIGTERM, signal.SIGHUP)}
     assert run_shell(str(tmp_path / "s.fs"), log=str(tmp_path / "s.log")) == 0
     assert {n: signal.getsignal(n) for n in before} == before
+
+
+# == a word that names the log is refused, and both files are kept ===================
+@pytest.mark.parametrize(
+    "script, named, error",
+    [
+        (
+            "INCLUDE lib.fs\n1 .\n",
+            "lib.fs",
+            "INCLUDE lib.fs: IS THE SESSION'S LOG lib.fs, NOT TOUCHED",
+        ),
+        ("SAVE st\n1 .\n", "st.json", "SAVE st.json: IS THE SESSION'S LOG st.json, NOT TOUCHED"),
+        (
+            "RESTORE st\n1 .\n",
+            "st.json",
+            "RESTORE st.json: IS THE SESSION'S LOG st.json, NOT TOUCHED",
+        ),
+    ],
+)
+def test_a_word_naming_the_log_is_refused_and_the_log_kept_beside_the_file(
+    tmp_path, script, named, error
+):
+    (tmp_path / "main.fs").write_text(script)
+    (tmp_path / named).write_text("2 3 + .\n")
+    done = asn("main.fs", "--log", named, "--strict", cwd=tmp_path)
+    assert done.returncode == 1  # the refused line counts as failed
+    assert f"OK {script.splitlines()[0]}\n{error}\nOK 1 .\n1 OK \n" == done.stdout
+    assert (tmp_path / named).read_text() == "2 3 + .\n"
+    part = tmp_path / f"{named}.part"
+    assert part.read_text() == done.stdout
+    assert done.stderr == f"asn: the log is kept in {part}: {named} is a file the session named\n"
+
+
+def test_a_save_naming_the_log_through_a_link_is_refused(tmp_path):
+    (tmp_path / "st.json").write_text("{}")
+    (tmp_path / "link.json").symlink_to(tmp_path / "st.json")
+    done = asn(stdin="SAVE link\n", *["--log", "st.json"], cwd=tmp_path)
+    assert "SAVE link.json: IS THE SESSION'S LOG st.json, NOT TOUCHED\n" in done.stdout
+    assert (tmp_path / "st.json").read_text() == "{}"
+
+
+def test_a_session_naming_no_log_renames_its_log_as_before(tmp_path):
+    done = asn(stdin="SAVE st\n", *["--log", "session.log"], cwd=tmp_path)
+    assert done.returncode == 0 and done.stderr == ""
+    assert (tmp_path / "session.log").read_text() == done.stdout
+    assert (tmp_path / "st.json").exists()

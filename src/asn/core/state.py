@@ -127,7 +127,22 @@ def write_state(
         machine_from_dict(json.loads(text), variables, exponents)
     except StateFileError as e:
         raise StateFileError(f"cannot save: {e}") from None
+    if _in_device_folder(path):
+        folder = os.path.dirname(os.path.realpath(path))
+        raise StateFileError(f"cannot save into {folder}: it holds devices, not files")
     atomic_write_text(path, text)
+
+
+def _in_device_folder(path: PathLike) -> bool:
+    """Whether `path` resolves into the devices' folder (/dev, where the null
+    device is), on a file system of its own: a machine file is never put there."""
+    folder = os.path.dirname(os.path.realpath(path))
+    devices = os.path.dirname(os.path.realpath(os.devnull))
+    try:
+        where, there, root = os.stat(folder), os.stat(devices), os.stat(os.sep)
+    except OSError:
+        return False
+    return where.st_dev == there.st_dev and there.st_dev != root.st_dev
 
 
 def read_state(path: PathLike) -> Any:
@@ -184,7 +199,8 @@ def machine_from_dict(
     """
     _check(isinstance(data, dict), "the file does not hold a JSON object")
     _check(data.get("format") == FORMAT, "not an asn machine file")
-    _check(data.get("version") == VERSION, f"unsupported version {data.get('version')!r}")
+    version = data.get("version")
+    _check(type(version) is int and version == VERSION, f"unsupported version {version!r}")
     config = _config(data)
     joints = config.joints if joints is None else joints
     _check(config.joints == joints, f"the machine has {joints} joints, not {config.joints}")

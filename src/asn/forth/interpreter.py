@@ -45,6 +45,7 @@ from collections.abc import Callable
 from typing import Protocol
 
 from asn.core.fixedpoint import cell, ucell
+from asn.files import same_file
 from asn.forth import memory as mem
 from asn.forth import source
 from asn.forth.blocks import BlockBuffers, BlockError, BlocksFile, shipped_path
@@ -133,6 +134,8 @@ class Forth:
         self._next_token = TOKENS[0]
         self._blocks: BlockBuffers | None = None
         self.blocks_path = blocks
+        self.guarded_files: tuple[str, ...] = ()  # the shell's --log: no word reads or writes it
+        self.guarded_named = False  # whether a word named one of them (and was refused)
         self._bind_system_variables()
         define_primitives(self)
         for line in PRELUDE.splitlines():
@@ -377,6 +380,7 @@ class Forth:
         """
         if self._includes >= MAX_INCLUDE:
             raise FileFailure("INCLUDE", path, "TOO DEEPLY NESTED")
+        self.check_guarded("INCLUDE", path)
         fd = source.open_source("INCLUDE", path)
         lines = source.lines(fd, "INCLUDE", path, self._check)
         self._includes += 1
@@ -398,6 +402,14 @@ class Forth:
         except ForthError as e:
             raise IncludeError(path, number, e) from None
 
+    def check_guarded(self, word: str, path: str) -> None:
+        """FileFailure if `path` is one of :attr:`guarded_files` (the session's log,
+        which replaces its file when the shell ends): refused, both files kept."""
+        for guarded in self.guarded_files:
+            if same_file(path, guarded):
+                self.guarded_named = True
+                raise FileFailure(word, path, f"IS THE SESSION'S LOG {guarded}, NOT TOUCHED")
+
     # -- blocks ----------------------------------------------------------------
     @property
     def blocks(self) -> BlockBuffers:
@@ -405,6 +417,11 @@ class Forth:
         if self._blocks is None:
             self.open_blocks(self.blocks_path or shipped_path())
         return self._blocks  # type: ignore[return-value]
+
+    @property
+    def opened_blocks(self) -> BlockBuffers | None:
+        """The block buffers if a blocks file has been opened, else None (none is opened)."""
+        return self._blocks
 
     def open_blocks(self, path) -> None:
         """Use the blocks file at `path`; BlockFault (one line) if it cannot be used."""

@@ -36,7 +36,7 @@ from typing import TextIO
 
 from asn.core.machine import APPENDIX_A_RND, Machine
 from asn.core.plant import PlantError
-from asn.files import FileWriteError, GrowingFile
+from asn.files import FileWriteError, GrowingFile, same_file
 from asn.forth.interpreter import Bye, Forth, ForthError
 from asn.progress import Progress
 from asn.words.lines import (
@@ -272,6 +272,8 @@ def _session(file, rnd, strict, interactive, journal, original, blocks, driver) 
         if journal is not None:
             journal.discard()  # no session ran: the last log stays
         return 2
+    if journal is not None:
+        forth.guarded_files = (journal.path, str(journal.part))
     if isinstance(forth, AsnForth):
         show_progress(forth, out)
     status = 2
@@ -286,7 +288,7 @@ def _session(file, rnd, strict, interactive, journal, original, blocks, driver) 
         with contextlib.suppress(OSError):
             out.flush()
         _warn_unsaved(forth)
-        if not _close_log(journal):
+        if not _close_log(journal, forth.guarded_named):
             status = 2
     return status
 
@@ -304,7 +306,7 @@ def _system(out: Output, rnd: int | None, original: bool, blocks: str | None, dr
 
 def _warn_unsaved(forth: Forth) -> None:
     """UPDATEd blocks never written back: say so when the shell ends."""
-    buffers = forth._blocks
+    buffers = forth.opened_blocks
     if buffers is not None and buffers.updated_blocks():
         numbers = " ".join(str(n) for n in buffers.updated_blocks())
         sys.stderr.write(f"asn: blocks {numbers} UPDATEd and not saved (SAVE-BUFFERS or FLUSH)\n")
@@ -360,18 +362,11 @@ def _log_problem(path: str, file: str | None, blocks: str | None) -> str | None:
 
         blocks = str(shipped_path())
     for name, what in ((file, "the script"), (blocks, "the blocks file")):
-        if name is not None and _same_file(path, name):
+        if name is not None and same_file(path, name):
             return f"it is {what} {name}"
     if _is_standard_input(path):
         return "it is the file standard input reads"
     return None
-
-
-def _same_file(a: str, b: str) -> bool:
-    try:
-        return os.path.samefile(a, b)
-    except (OSError, ValueError):
-        return os.path.realpath(a) == os.path.realpath(b)
 
 
 def _is_standard_input(path: str) -> bool:
@@ -381,12 +376,21 @@ def _is_standard_input(path: str) -> bool:
         return False
 
 
-def _close_log(journal: GrowingFile | None) -> bool:
-    """Rename the log to its name; False (and one line) if that fails."""
+def _close_log(journal: GrowingFile | None, named: bool = False) -> bool:
+    """Rename the log to its name; False (and one line) if that fails.
+
+    When a word `named` the log's file (INCLUDE or SAVE, refused), that file
+    is the user's: the log stays in FILE.part beside it, and one line says so.
+    """
     if journal is None:
         return True
     try:
-        journal.close()
+        journal.close(keep_part=named)
+        if named:
+            sys.stderr.write(
+                f"asn: the log is kept in {journal.part}: {journal.path} is a file "
+                "the session named\n"
+            )
         return True
     except OSError as e:
         sys.stderr.write(f"asn: cannot write the log {journal.path}: {e.strerror}\n")

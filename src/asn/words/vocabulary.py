@@ -310,6 +310,7 @@ def _file_name(f: Forth, word: str) -> str:
     path = state_path(name)
     if os.path.isdir(path):
         raise FileFailure(word, path, "is a directory, not a file")
+    f.check_guarded(word, path)
     return path
 
 
