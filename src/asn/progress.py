@@ -27,8 +27,11 @@ False
 from __future__ import annotations
 
 import contextlib
+import datetime
+import signal
 import sys
 import time
+from collections.abc import Iterator
 from typing import Any, TextIO
 
 
@@ -82,6 +85,11 @@ class Progress:
         bar.app.erase_when_done = True  # finished or interrupted, no line is left
         self._bar = bar
         self._counter = bar(label=self.label + " ", total=total)
+        # The ETA from the rate measured since the job began, not since the bar
+        # appeared (a bar opening at 12.5% would otherwise say 00:00 left).
+        ran = datetime.timedelta(seconds=time.monotonic() - self.started)
+        self._counter.start_time = datetime.datetime.now() - ran
+        self._stack.enter_context(_closed_on_sigint(self))
 
     def close(self) -> None:
         """Take the bar off the terminal (safe to call twice)."""
@@ -94,6 +102,32 @@ class Progress:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+@contextlib.contextmanager
+def _closed_on_sigint(progress: Progress) -> Iterator[None]:
+    """While the bar is up, Ctrl-C takes it away at once, then interrupts as
+    before: no redraw after `^C` while the job winds down."""
+
+    def interrupted(signum: int, frame: Any) -> None:
+        if previous is signal.SIG_IGN:
+            return
+        progress.close()
+        if callable(previous):
+            previous(signum, frame)
+        else:
+            raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGINT, interrupted)
+    except ValueError:  # not the main thread: Ctrl-C is the main thread's
+        yield
+        return
+    try:
+        yield
+    finally:
+        if signal.getsignal(signal.SIGINT) is interrupted:
+            signal.signal(signal.SIGINT, previous)
 
 
 def formatters(unit: str) -> list:

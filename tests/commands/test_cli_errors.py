@@ -158,7 +158,7 @@ def test_a_json_folder_that_does_not_exist_is_made(tmp_path, capsys):
     assert main(["census", "--json", str(path)] + QUICK) == 0
     out, err = capsys.readouterr()
     assert json.loads(path.read_text())["runs"] == 4
-    assert out.endswith(f"\n{path}\n") and err == ""  # the table, then the path written
+    assert out.endswith(f"\nwrote {path}\n") and err == ""  # the table, then the path written
 
 
 def test_a_json_folder_that_is_a_file_fails_before_the_run(tmp_path, capsys):
@@ -322,7 +322,7 @@ def test_plot_makes_nested_folders_and_writes_again(matplotlib, tmp_path, capsys
     out = tmp_path / "a" / "b"
     for _ in range(2):
         assert main(PLOT + ["--out", str(out)]) == 0
-        assert capsys.readouterr().out == f"{out / 'weights-45974.png'}\n"  # each path written
+        assert capsys.readouterr().out == f"wrote {out / 'weights-45974.png'}\n"  # each path
     assert [p.name for p in out.iterdir()] == ["weights-45974.png"]
 
 
@@ -330,7 +330,7 @@ def test_plot_makes_nested_folders_and_writes_again(matplotlib, tmp_path, capsys
 def test_census_and_sweep_make_the_folder_and_print_the_path(command, tmp_path, capsys):
     path = tmp_path / "new" / "out.json"
     assert main(command + ["--json", str(path)] + QUICK) == 0
-    assert capsys.readouterr().out.splitlines()[-1] == str(path)
+    assert capsys.readouterr().out.splitlines()[-1] == f"wrote {path}"
     assert path.is_file()
 
 

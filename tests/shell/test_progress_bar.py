@@ -127,3 +127,74 @@ def test_the_count_column_is_as_wide_as_the_widest_count():
 
     count = next(f for f in formatters("steps") if type(f).__name__ == "Count")
     assert count.get_width(Bar()) == len("20,000/20,000 steps")
+
+
+class Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_no_bar_opens_for_a_job_already_done():
+    tty = Terminal()
+    with Progress("census", stream=tty, delay=0.0) as bar:
+        bar(10, 10)
+        assert not bar.shown
+        bar(12, 10)  # past its total: done too
+        assert not bar.shown
+    assert tty.getvalue() == ""
+
+
+def test_the_count_never_passes_the_total():
+    with Progress("census", stream=Terminal(), delay=0.0, unit="states") as bar:
+        bar(3, 10)
+        bar(14, 10)
+        assert (bar._counter.items_completed, bar._counter.total) == (10, 10)
+
+
+def test_the_eta_is_the_rate_measured_since_the_job_began():
+    """A bar that appears at 12.5% after 2 s of work has 14 s to go, not 00:00."""
+    bar = Progress("experiment arithmetic", stream=Terminal(), delay=1.0, unit="states")
+    bar.started -= 2.0  # the job began 2 s ago
+    with bar:
+        bar(2048, 16384)
+        left = bar._counter.time_left.total_seconds()
+    assert 13.5 < left < 15.0
+
+
+STOPPED = """
+import io, os, signal, sys, time
+from asn.progress import Progress
+
+class Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+tty = Terminal()
+try:
+    with Progress("census", stream=tty, delay=0.0) as bar:
+        bar(5, 10)
+        time.sleep(0.5)
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(5)
+        except KeyboardInterrupt:
+            drawn, shown = len(tty.getvalue()), bar.shown
+            time.sleep(1.0)  # the job winding down: its bar must not redraw
+            print("shown" if shown else "gone", "redrawn" if len(tty.getvalue()) > drawn else "still")
+            raise
+except KeyboardInterrupt:
+    print("interrupted")
+print("handler kept" if signal.getsignal(signal.SIGINT) is signal.default_int_handler else "lost")
+"""
+
+
+def test_ctrl_c_takes_the_bar_away_at_once_and_it_draws_no_more():
+    done = subprocess.run(
+        [sys.executable, "-c", STOPPED],
+        stdin=subprocess.DEVNULL,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.stderr == ""
+    assert done.stdout == "gone still\ninterrupted\nhandler kept\n"

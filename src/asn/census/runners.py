@@ -10,7 +10,9 @@ result is the same whichever executor ran it.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import signal
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from typing import Any
@@ -171,11 +173,27 @@ def execute(
         ]
     if executor is not None:
         return _on(executor, function, tasks, costs, tell)
-    pool = ProcessPoolExecutor(max_workers=min(workers, len(tasks)))
+    pool = ProcessPoolExecutor(max_workers=min(workers, len(tasks)), initializer=_no_sigint)
     try:
         return _on(pool, function, tasks, costs, tell)
+    except KeyboardInterrupt:  # Ctrl-C: the tasks running are dropped, not waited for
+        _terminate(pool)
+        raise
     finally:
         pool.shutdown(cancel_futures=True)
+
+
+def _no_sigint() -> None:
+    """A worker ignores Ctrl-C: the parent hears it and ends the pool."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _terminate(pool: ProcessPoolExecutor) -> None:
+    """End the pool's worker processes now (their tasks' results are not wanted)."""
+    processes = getattr(pool, "_processes", None) or {}  # concurrent.futures' own table
+    for process in list(processes.values()):
+        with contextlib.suppress(OSError):
+            process.terminate()
 
 
 def _here(function, here, task, cost: int, tell: Callable[[int], None]) -> dict:

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from asn.census import DEFAULT_CHUNK, TAIL
 from asn.commands.arguments import add_session_arguments, frozen_steps, positive_int
-from asn.files import atomic_write_text
+from asn.files import FileWriteError, atomic_write_text, writable_target
 from asn.progress import Progress
 
 CONNECT_TIMEOUT = 5.0  # seconds to reach a Dask scheduler
@@ -83,11 +83,11 @@ def add_run_arguments(parser: argparse.ArgumentParser, chunk: int) -> None:
     )
 
 
-def run_job(name: str, args: argparse.Namespace, job: Job) -> int:
-    """Run job(executor, progress), report it; the exit status."""
+def run_job(name: str, args: argparse.Namespace, job: Job, unit: str = "machine-steps") -> int:
+    """Run job(executor, progress), its bar counting in `unit`, report it; the exit status."""
     try:
         check_json_target(args.json)
-        with executor_for(args.scheduler) as executor, progress_bar(args, name) as bar:
+        with executor_for(args.scheduler) as executor, progress_bar(args, name, unit) as bar:
             document, table = job(executor, bar)
         _report(args, document, table)
     except JobError as error:
@@ -146,20 +146,32 @@ def make_folder(folder: str | os.PathLike, named: str) -> Path:
 
 
 def say_written(path: str | os.PathLike) -> None:
-    """Tell that `path` was written: the path, alone on a line of stdout."""
-    sys.stdout.write(f"{path}\n")
+    """Tell that `path` was written, as every command tells it: `wrote PATH` on stdout."""
+    sys.stdout.write(f"wrote {path}\n")
 
 
 def check_json_target(path: str | None) -> None:
     """Fail before the run, not after it, if --json PATH cannot be written."""
-    if not path or path == "-":
-        return
+    if path and path != "-":
+        check_output(path)
+
+
+def check_output(path: str | os.PathLike) -> Path:
+    """Before the work: `path` can be written, its folder made if missing.
+
+    A JobError (status 2) names `path` for a folder that cannot be made or
+    written, and for a target a write would refuse (a folder, a FIFO or a
+    device, a read-only file: :func:`asn.files.writable_target`).
+    """
     target = Path(path)
     folder = make_folder(target.parent, f"cannot write {path}: {target.parent}")
-    if target.is_dir():
-        raise JobError(f"cannot write {path}: it is a folder", 2)
+    try:
+        writable_target(target)
+    except FileWriteError as error:
+        raise JobError(str(error), 2) from None
     if not os.access(folder, os.W_OK | os.X_OK):
         raise JobError(f"cannot write {path}: the folder {folder} is not writable", 2)
+    return target
 
 
 def _report(args: argparse.Namespace, document: dict, table: str) -> None:

@@ -78,7 +78,7 @@ def _bar_for(forth: AsnForth, stream: TextIO) -> Iterator:
     if forth.machine.longv >= 0:
         yield None
         return
-    with Progress("STEPS", stream=stream) as bar:
+    with Progress("STEPS", stream=stream, unit="steps") as bar:
 
         def report(done: int, total: int) -> None:
             bar(done, total)

@@ -153,7 +153,7 @@ def run_experiment(
             written = _write_figures(args.plot, figures(document))
         return document, table_of(table, document, args) + _told(written, args)
 
-    return run_job(label, args, job)
+    return run_job(label, args, job, unit="states")
 
 
 def _told(paths: list[Path], args: argparse.Namespace) -> str:

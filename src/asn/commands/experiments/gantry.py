@@ -13,7 +13,15 @@ from pathlib import Path
 
 from asn.census import APPENDIX_A, TAIL
 from asn.commands.arguments import checkpoints, frozen_steps, int_from
-from asn.commands.jobs import JobError, check_json_target, make_folder, progress_bar, reason
+from asn.commands.jobs import (
+    JobError,
+    check_json_target,
+    check_output,
+    make_folder,
+    progress_bar,
+    reason,
+    say_written,
+)
 from asn.core.plant import PlantError
 from asn.experiments import gantry as lab
 
@@ -92,6 +100,8 @@ def _check_targets(args: argparse.Namespace) -> None:
     check_json_target(args.json)
     if args.plot is not None:
         make_folder(args.plot, f"--plot {args.plot}")
+        for name in ("gantry.png", "gantry-trajectory.png"):
+            check_output(Path(args.plot) / name)
     from asn.plants.gantry import gantry_available
 
     missing = gantry_available()
@@ -103,7 +113,7 @@ def _run(args: argparse.Namespace) -> None:
     rnds = lab.sample(args.count)
     session = APPENDIX_A.replace(learn_steps=args.learn_steps, frozen_steps=args.frozen_steps)
     runs: dict = {}
-    with progress_bar(args, "gantry") as bar:
+    with progress_bar(args, "experiment gantry", unit="runs") as bar:
         document = lab.experiment(rnds, args.settle, session=session, progress=bar, keep=runs)
     if args.json == "-":
         sys.stdout.write(json.dumps(document, indent=1) + "\n")
@@ -111,6 +121,7 @@ def _run(args: argparse.Namespace) -> None:
         sys.stdout.write(lab.format_experiment(document))
     if args.json not in (None, "-"):
         _write(args.json, lambda p: _write_json(p, document))
+        say_written(args.json)
     if args.plot is not None:
         _plots(Path(args.plot), runs, args.settle[0], session)
 
@@ -126,12 +137,12 @@ def _plots(folder: Path, runs: dict, settle: float, session) -> None:
     if not any(r.rnd == reference for r in runs["crude"]):
         reference = runs["crude"][0].rnd
     _write(folder / "gantry.png", lambda p: lab.picture(p, reference, settle, session))
-    sys.stdout.write(f"wrote {folder / 'gantry.png'}\n")
+    say_written(folder / "gantry.png")
     try:
         _write(folder / "gantry-trajectory.png", lambda p: lab.plot_trajectory(p, runs, reference))
     except ImportError:
         raise JobError("the trajectory needs matplotlib: pip install 'asn[plot]'", 2) from None
-    sys.stdout.write(f"wrote {folder / 'gantry-trajectory.png'}\n")
+    say_written(folder / "gantry-trajectory.png")
 
 
 def _write(path, write) -> None:

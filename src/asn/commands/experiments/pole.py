@@ -32,7 +32,7 @@ import textwrap
 from pathlib import Path
 
 from asn.commands.arguments import int_from, positive_int
-from asn.commands.jobs import progress_bar
+from asn.commands.jobs import JobError, check_json_target, check_output, progress_bar, say_written
 from asn.experiments import pole as lab
 from asn.files import atomic_write_text
 
@@ -108,11 +108,13 @@ def run(args: argparse.Namespace) -> int:
             lab.check_task(task)
         if args.plot is not None:
             _check_matplotlib()
-    except (lab.ExperimentError, _Refused) as e:
+            check_output(Path(args.plot) / "pole.png")
+        check_json_target(args.json)
+    except (lab.ExperimentError, _Refused, JobError) as e:
         sys.stderr.write(f"{NAME}: {e}\n")
         return 2
     workers = args.workers or os.cpu_count() or 1
-    with progress_bar(args, "experiment pole, runs") as bar:
+    with progress_bar(args, "experiment pole", unit="runs") as bar:
         result = lab.experiment(
             learners,
             args.count,
@@ -152,6 +154,7 @@ def _write(args: argparse.Namespace, result: dict) -> None:
         sys.stdout.write(table(result))
         if args.json is not None:
             atomic_write_text(args.json, json.dumps(result, indent=1) + "\n")
+            say_written(args.json)
     if args.plot is not None:
         _plot(result, Path(args.plot) / "pole.png")
 
@@ -323,4 +326,4 @@ def _plot(result: dict, path: Path) -> None:
 
     path.parent.mkdir(parents=True, exist_ok=True)
     save_png(figure(result), path)
-    sys.stdout.write(f"wrote {path}\n")
+    say_written(path)

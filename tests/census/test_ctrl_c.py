@@ -1,0 +1,26 @@
+"""Ctrl-C in a job on a process pool: the pool's workers are ended at once,
+the tasks they run are not waited for and the pending ones are cancelled."""
+
+import subprocess
+import sys
+
+CHILD = """
+import time
+from asn.census.runners import execute
+
+def stop(done, total):
+    raise KeyboardInterrupt
+
+started = time.monotonic()
+try:
+    execute(time.sleep, [0.01, 60, 60, 60, 60], [1] * 5, workers=2, progress=stop)
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+
+
+def test_ctrl_c_ends_the_workers_instead_of_waiting_for_their_tasks():
+    # The tasks of 60 s would hold the child past the timeout if they were awaited.
+    done = subprocess.run([sys.executable, "-c", CHILD], capture_output=True, text=True, timeout=30)
+    assert (done.stdout, done.returncode) == ("interrupted\n", 0)
+    assert "Traceback" not in done.stderr
