@@ -300,3 +300,17 @@ def test_a_growing_file_that_cannot_be_renamed_says_so_and_keeps_its_part(tmp_pa
     with pytest.raises(FileWriteError, match="s.log: Read-only file system$"):
         log.close()
     assert (tmp_path / "s.log.part").read_text() == "a line\n"
+
+
+def test_ctrl_c_during_an_atomic_write_leaves_no_temporary_and_the_old_file(tmp_path, monkeypatch):
+    path = tmp_path / "m.json"
+    path.write_text("old")
+
+    def interrupted(fd):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(os, "fsync", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        atomic_write_text(path, "new")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.json"]
+    assert path.read_text() == "old"

@@ -567,3 +567,27 @@ def test_a_file_is_not_taken_for_the_shipped_one_when_that_cannot_be_looked_at(
     buffers.block(1)
     buffers.update()
     assert buffers.updated_blocks() == [1]
+
+
+@pytest.mark.parametrize("words", ["", "0 BLOCK DROP", "0 BLOCK DROP UPDATE EMPTY-BUFFERS"])
+def test_save_buffers_with_nothing_updated_leaves_the_file_untouched(four, words):
+    m, b = system(four)
+    if "BLOCK" in words:
+        b.block(0)
+    if "UPDATE" in words:
+        b.update()
+        b.empty_buffers()
+    before = four.stat()
+    b.save_buffers()
+    b.flush()
+    after = four.stat()
+    assert (after.st_ino, after.st_mtime_ns) == (before.st_ino, before.st_mtime_ns)
+
+
+def test_the_opened_blocks_are_none_until_a_block_word_opens_the_file(four):
+    from asn.forth.interpreter import Forth
+
+    forth = Forth(blocks=str(four))
+    assert forth.opened_blocks is None
+    forth.interpret("1 BLOCK DROP UPDATE")
+    assert forth.opened_blocks is forth.blocks and forth.opened_blocks.updated_blocks() == [1]

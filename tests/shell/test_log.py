@@ -366,3 +366,15 @@ def test_a_session_naming_no_log_renames_its_log_as_before(tmp_path):
     assert done.returncode == 0 and done.stderr == ""
     assert (tmp_path / "session.log").read_text() == done.stdout
     assert (tmp_path / "st.json").exists()
+
+
+def test_a_session_that_cannot_start_leaves_the_last_log_as_it_was(tmp_path):
+    """`--original --blocks` on a one-block file cannot load the listing: no
+    session ran, so the previous log is neither emptied nor left as .part."""
+    (tmp_path / "one.fb").write_bytes(b" " * 1024)
+    (tmp_path / "session.log").write_text("the last session\n")
+    done = asn("--original", "--blocks", "one.fb", "--log", "session.log", cwd=tmp_path)
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.startswith("asn: ") and len(done.stderr.splitlines()) == 1
+    assert (tmp_path / "session.log").read_text() == "the last session\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["one.fb", "session.log"]

@@ -341,6 +341,8 @@ def _run_file(forth: Forth, out: Output, file: str, interrupts: Interrupts) -> i
     try:
         with open(file, encoding="utf-8", errors="replace") as f:
             return run_lines(forth, f, out, interrupts)
+    except BrokenPipeError:  # stdout closed (`asn FILE | head`): no error of FILE's
+        raise
     except OSError as e:
         sys.stderr.write(f"asn: cannot read {file}: {e.strerror}\n")
         return -1
