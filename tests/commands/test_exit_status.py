@@ -7,6 +7,7 @@ import sys
 import pytest
 
 import asn.commands
+import asn.commands.shell
 from asn.commands import main
 
 
@@ -27,8 +28,10 @@ def _raising(error):
 )
 @pytest.mark.parametrize("argv", [["census"], ["replay"], []], ids=["census", "replay", "shell"])
 def test_a_command_cut_short(monkeypatch, capsys, argv, error, status, said):
-    name = argv[0] if argv else "shell"
-    monkeypatch.setattr(asn.commands, "command", lambda n: _raising(error) if n == name else None)
+    if argv:
+        monkeypatch.setattr(asn.commands, "command", lambda n: _raising(error))
+    else:
+        monkeypatch.setattr(asn.commands.shell, "main", _raising(error))
     assert main(argv) == status
     assert capsys.readouterr() == ("", said)
 

@@ -21,11 +21,15 @@ def test_asn_help_is_the_shell_parsers_help(word, capsys, top_help):
     assert capsys.readouterr().out == top_help
 
 
-def test_asn_shell_help_is_the_same_text(capsys, top_help):
+def test_asn_shell_help_is_the_shells_own_usage(capsys, top_help):
     with pytest.raises(SystemExit) as exit_info:
         main(["shell", "--help"])
     assert exit_info.value.code == 0
-    assert capsys.readouterr().out == top_help
+    text = capsys.readouterr().out
+    assert text == shell_parser("asn shell").format_help()
+    assert text.startswith("usage: asn shell [-h] ") and "subcommands (" not in text
+    assert _options(shell_parser("asn shell")) == _options(shell_parser())
+    assert "asn FILE [options]" in " ".join(text.split())
 
 
 @pytest.mark.parametrize("option", _options(shell_parser()))

@@ -12,7 +12,12 @@ import pytest
 from asn.commands import main
 
 ROWS = [
-    ("matplotlib", ["plot", "weights"], "matplotlib is not installed: pip install 'asn[plot]'", 2),
+    (
+        "matplotlib",
+        ["plot", "weights"],
+        "asn plot: matplotlib is not installed: pip install 'asn[plot]'",
+        2,
+    ),
     (
         "distributed",
         ["census", "--scheduler", "tcp://127.0.0.1:1", "--count", "2", "--no-progress"],

@@ -130,7 +130,7 @@ def test_without_matplotlib_one_clear_line(monkeypatch, tmp_path, capsys):
     monkeypatch.setitem(sys.modules, "matplotlib", None)
     assert plot_main(["weights", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err
-    assert err == INSTALL_HINT + "\n"
+    assert err == f"asn plot: {INSTALL_HINT}\n"
     assert INSTALL_HINT == "matplotlib is not installed: pip install 'asn[plot]'"
     assert not list(tmp_path.iterdir())
 

@@ -1,4 +1,4 @@
-"""`asn --log FILE`: never over an input, written as the session goes, kept when the shell is killed.
+"""`asn --log FILE`: never over an input, written as the session goes, kept when killed.
 
 Real `asn` processes: a log that names the script, the blocks file or
 standard input is refused before anything runs; the log grows line by line
@@ -356,19 +356,19 @@ def test_a_word_naming_the_log_is_refused_and_the_log_kept_beside_the_file(
 def test_a_save_naming_the_log_through_a_link_is_refused(tmp_path):
     (tmp_path / "st.json").write_text("{}")
     (tmp_path / "link.json").symlink_to(tmp_path / "st.json")
-    done = asn(stdin="SAVE link\n", *["--log", "st.json"], cwd=tmp_path)
+    done = asn("--log", "st.json", stdin="SAVE link\n", cwd=tmp_path)
     assert "SAVE link.json: IS THE SESSION'S LOG st.json, NOT TOUCHED\n" in done.stdout
     assert (tmp_path / "st.json").read_text() == "{}"
 
 
 def test_a_session_naming_no_log_renames_its_log_as_before(tmp_path):
-    done = asn(stdin="SAVE st\n", *["--log", "session.log"], cwd=tmp_path)
+    done = asn("--log", "session.log", stdin="SAVE st\n", cwd=tmp_path)
     assert done.returncode == 0 and done.stderr == ""
     assert (tmp_path / "session.log").read_text() == done.stdout
     assert (tmp_path / "st.json").exists()
 
 
-def test_a_session_that_cannot_start_leaves_the_last_log_as_it_was(tmp_path):
+def test_a_session_whose_listing_cannot_load_leaves_the_last_log(tmp_path):
     """`--original --blocks` on a one-block file cannot load the listing: no
     session ran, so the previous log is neither emptied nor left as .part."""
     (tmp_path / "one.fb").write_bytes(b" " * 1024)

@@ -4,6 +4,7 @@ import io
 import re
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -152,13 +153,15 @@ def test_the_count_never_passes_the_total():
 
 
 def test_the_eta_is_the_rate_measured_since_the_job_began():
-    """A bar that appears at 12.5% after 2 s of work has 14 s to go, not 00:00."""
+    """A bar that appears at 12.5% after 2 s of work has 7 x 2 s to go, not 00:00."""
     bar = Progress("experiment arithmetic", stream=Terminal(), delay=1.0, unit="states")
     bar.started -= 2.0  # the job began 2 s ago
     with bar:
         bar(2048, 16384)
+        before = time.monotonic() - bar.started
         left = bar._counter.time_left.total_seconds()
-    assert 13.5 < left < 15.0
+        after = time.monotonic() - bar.started
+    assert 7 * before - 0.01 <= left <= 7 * after + 0.01
 
 
 STOPPED = """
@@ -180,7 +183,8 @@ try:
         except KeyboardInterrupt:
             drawn, shown = len(tty.getvalue()), bar.shown
             time.sleep(1.0)  # the job winding down: its bar must not redraw
-            print("shown" if shown else "gone", "redrawn" if len(tty.getvalue()) > drawn else "still")
+            redrawn = len(tty.getvalue()) > drawn
+            print("shown" if shown else "gone", "redrawn" if redrawn else "still")
             raise
 except KeyboardInterrupt:
     print("interrupted")

@@ -341,3 +341,25 @@ def test_ctrl_c_while_a_script_waits_for_input_exits_130():
     assert proc.returncode == 130
     assert seen + out == "OK 1 2 + .\n3 "
     assert err == "asn: interrupted at line 1 of standard input\n"
+
+
+@pytest.mark.parametrize("original", [False, True], ids=["words", "--original"])
+@pytest.mark.parametrize("value", [0, 100, -32768])
+def test_the_toolbar_fits_80_columns_with_its_hint_where_there_is_room(original, value):
+    from asn.shell.repl import listing_toolbar
+    from asn.words.vocabulary import original_forth
+
+    if original:
+        forth = original_forth(io.StringIO())
+        for name in ("NSTEPS", "C", "STD", "POS", "POS 2 +", "POS 4 +"):
+            forth.interpret(f"{value} {name} !")
+        text = listing_toolbar(forth)
+        hint = "(FORTH-79; BYE or Ctrl-D)"
+    else:
+        m = Machine()
+        m.nsteps, m.c, m.std, m.last_position = value, value, value, [value] * 3
+        text = toolbar_text(m)
+        hint = "(HELP, BYE or Ctrl-D)"
+    assert len(text) <= 80
+    assert text.endswith(hint) == (value != -32768)  # the hint only where it fits
+    assert text.split()[:2] == ["STEP", str(value)]

@@ -26,7 +26,7 @@ SUBCOMMANDS = {
     "experiment": "asn.commands.experiment:main",
     "report": "asn.commands.report:main",
     "plant": "asn.commands.plant:main",
-    "shell": "asn.commands.shell:main",
+    "shell": "asn.commands.shell:subcommand",
 }
 """Each subcommand's function, as module:function, imported only when it runs."""
 
@@ -92,7 +92,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if late is not None:
         sys.stderr.write(late)
         return 2
-    return _run(command("shell"), args)
+    from asn.commands.shell import main as shell
+
+    return _run(shell, args)
 
 
 def misplaced_subcommand(args: list[str]) -> str | None:

@@ -90,7 +90,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         for name, fig in _figures(args, session):
             say_written(_save(fig, out / name))
     except plots.MissingExtra as error:
-        sys.stderr.write(f"{error}\n")
+        sys.stderr.write(f"asn plot: {error}\n")
         return 2
     except (PlotError, JobError) as error:
         sys.stderr.write(f"asn plot: {error}\n")

@@ -81,10 +81,19 @@ def version() -> str:
         return "unknown"
 
 
-def parser() -> Parser:
-    p = ShellParser(
-        prog="asn",
-        description=textwrap.fill(DESCRIPTION, 79),
+SUBCOMMAND_DESCRIPTION = (
+    "The 1982 ASN FORTH shell. Type HELP at the OK prompt. `asn shell FILE "
+    "[options]` is `asn FILE [options]`; `asn --help` lists the other subcommands."
+)
+
+
+def parser(prog: str = "asn") -> Parser:
+    """The shell's options: `asn`'s (whose help lists every subcommand), or,
+    as `asn shell`, the shell's alone."""
+    top = prog == "asn"
+    p = (ShellParser if top else Parser)(
+        prog=prog,
+        description=textwrap.fill(DESCRIPTION if top else SUBCOMMAND_DESCRIPTION, 79),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("file", nargs="?", help="a file of FORTH lines to run")
@@ -133,13 +142,18 @@ def parser() -> Parser:
     return p
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def subcommand(argv: Sequence[str] | None = None) -> int:
+    """`asn shell [FILE] [options]`: the shell, its help its own."""
+    return main(argv, prog="asn shell")
+
+
+def main(argv: Sequence[str] | None = None, prog: str = "asn") -> int:
     """Parse the shell's arguments and run it; returns the exit status."""
     import sys
 
     from asn.shell.repl import run_shell
 
-    args = parser().parse_args(list(sys.argv[1:] if argv is None else argv))
+    args = parser(prog).parse_args(list(sys.argv[1:] if argv is None else argv))
     if args.original and args.plant:
         sys.stderr.write(
             "asn: --plant drives the Python words' machine, not --original's listing\n"

@@ -117,11 +117,22 @@ def toolbar_text(machine: Machine) -> str:
     """The bottom toolbar: step, position, C and STD, and a remote arm's URL."""
     position = " ".join(str(v) for v in machine.last_position)
     url = getattr(machine.plant, "url", None)
-    remote = f"   PLANT {url}" if url else ""
-    return (
-        f" STEP {machine.nsteps}   POSITION {position}   "
-        f"C= {machine.c}   STD= {machine.std}{remote}   (HELP, BYE or Ctrl-D)"
-    )
+    remote = f"  PLANT {url}" if url else ""
+    fields = f" STEP {machine.nsteps}  POSITION {position}  C= {machine.c}  STD= {machine.std}"
+    return fitted(fields + remote, "(HELP, BYE or Ctrl-D)")
+
+
+TOOLBAR_COLUMNS = 80
+
+
+def fitted(fields: str, hint: str, columns: int = TOOLBAR_COLUMNS) -> str:
+    """The toolbar: its fields, and the hint after them only where it fits in `columns`.
+
+    >>> fitted(" STEP 0", "(BYE)"), fitted(" STEP 0", "(BYE)", columns=10)
+    (' STEP 0  (BYE)', ' STEP 0')
+    """
+    line = f"{fields}  {hint}"
+    return line if len(line) <= columns else fields
 
 
 def toolbar_of(forth: Forth) -> str:
@@ -142,10 +153,8 @@ def listing_toolbar(forth: Forth) -> str:
         return str(forth.memory.fetch(word.data + offset))
 
     position = " ".join(cell_at("POS", 2 * i) for i in range(3))
-    return (
-        f" STEP {cell_at('NSTEPS')}   POSITION {position}   C= {cell_at('C')}   "
-        f"STD= {cell_at('STD')}   (the listing on FORTH-79; BYE or Ctrl-D)"
-    )
+    fields = f" STEP {cell_at('NSTEPS')}  POSITION {position}  C= {cell_at('C')}  "
+    return fitted(fields + f"STD= {cell_at('STD')}", "(FORTH-79; BYE or Ctrl-D)")
 
 
 def _history():
