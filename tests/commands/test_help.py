@@ -99,3 +99,27 @@ def test_replay_quiet_prints_only_the_score(capsys):
     assert main(["replay", "--quiet"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines == ["", lines[-1]] and lines[-1].startswith("Reproduced 1498 of 1498 ")
+
+
+@pytest.mark.parametrize(
+    "name", ["actuator", "arithmetic", "critic", "goal", "layers", "representation"]
+)
+def test_arithmetics_help_gives_the_experiments_own_default(name, capsys):
+    import importlib
+    import inspect
+
+    library = importlib.import_module(f"asn.experiments.{name}")
+    default = inspect.signature(library.run).parameters["arithmetic"].default
+    with pytest.raises(SystemExit):
+        main(["experiment", name, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert f"float64 or both, side by side (default: {default})" in text
+
+
+def test_an_experiment_in_fixed_point_only_says_so():
+    from asn.commands.experiments.common import arithmetic_default
+
+    def fixed_only(count=None, **job):
+        return {}
+
+    assert arithmetic_default(fixed_only) == "this experiment runs in fixed point only"

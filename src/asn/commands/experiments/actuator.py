@@ -13,7 +13,7 @@ DEFAULT_COUNT = 16384  # a sample: all 65,536 take well over a minute on two cor
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment actuator`'s options: those every experiment takes."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, actuator.run)
 
 
 figures = curves_and_frozen("actuator", "actuator", "actuator modes")

@@ -13,7 +13,7 @@ DEFAULT_COUNT = 16384  # a sample: all 65,536 take well over a minute on two cor
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment arithmetic`'s options: those every experiment takes."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, arithmetic.run)
 
 
 figures = curves_and_frozen("arithmetic", "arithmetic", "fixed point against float64")

@@ -29,10 +29,13 @@ Figures = Callable[[dict], dict]
 """figures(document) -> {file name: matplotlib Figure}."""
 
 
-def add_arguments(parser: argparse.ArgumentParser, default_count: int | None) -> None:
-    """The options every experiment takes; `default_count` None is all 65,536."""
+def add_arguments(
+    parser: argparse.ArgumentParser, default_count: int | None, experiment: Callable | None = None
+) -> None:
+    """The options every experiment takes; `default_count` None is all 65,536;
+    `experiment` (the library's run) gives --arithmetic's default in its help."""
     add_state_arguments(parser, default_count)
-    add_arithmetic_argument(parser)
+    add_arithmetic_argument(parser, experiment)
     parser.add_argument(
         "--workers", type=positive_int, metavar="W", help="local processes (default: every core)"
     )
@@ -56,14 +59,26 @@ def add_state_arguments(parser: argparse.ArgumentParser, default_count: int | No
     )
 
 
-def add_arithmetic_argument(parser: argparse.ArgumentParser) -> None:
+def add_arithmetic_argument(
+    parser: argparse.ArgumentParser, experiment: Callable | None = None
+) -> None:
     """--arithmetic fixed|float|both (the experiment's default when not given)."""
     parser.add_argument(
         "--arithmetic",
         choices=ARITHMETIC_CHOICES,
-        help="16-bit cells, float64 or both, side by side (default: the experiment's "
-        "own, docs/EXPERIMENTS.md: both for goal, actuator and arithmetic)",
+        help=f"16-bit cells, float64 or both, side by side ({arithmetic_default(experiment)})",
     )
+
+
+def arithmetic_default(experiment: Callable | None) -> str:
+    """--arithmetic's default as its help says it: the `arithmetic` parameter's
+    default of the library's `experiment`, or that it runs in fixed point only."""
+    if experiment is None:
+        return "default: the experiment's own, docs/EXPERIMENTS.md"
+    parameter = inspect.signature(experiment).parameters.get("arithmetic")
+    if parameter is None:
+        return "this experiment runs in fixed point only"
+    return f"default: {parameter.default}"
 
 
 def add_output_arguments(parser: argparse.ArgumentParser) -> None:

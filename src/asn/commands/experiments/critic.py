@@ -21,7 +21,7 @@ DEFAULT_ARITHMETIC = "both"  # both arithmetics, one table each
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment critic`'s options: the ones every experiment takes."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, critic.run)
 
 
 _figures = curves_and_frozen("critic", "condition", "infrequent evaluation and the critic")

@@ -14,7 +14,7 @@ DEFAULT_COUNT = 4096  # a sample: all 65,536 take well over a minute on two core
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment goal`'s options: the common ones, the training, the tests."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, goal.run)
     parser.add_argument(
         "--train-steps",
         type=positive_int,

@@ -20,7 +20,7 @@ DEFAULT_COUNT = 256  # a sample: both arithmetics of 10 networks and the control
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment layers`' options: the common ones and the episodes."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, layers.run)
     parser.add_argument(
         "--episodes",
         type=int_from(1, 1000),

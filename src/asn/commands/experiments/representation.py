@@ -13,7 +13,7 @@ DEFAULT_COUNT = 1024  # a sample: all 65,536 take well over a minute on two core
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment representation`'s options: those every experiment takes."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, representation.run)
 
 
 TITLE = "ramps, boxes and tiles"
