@@ -12,6 +12,9 @@ refused and left as it is. A write first removes the temporaries a killed
 writer of the same file left behind (`.NAME.PID.XXXXXXXX.tmp` whose PID no
 longer runs, and the older `.NAME.XXXXXXXX.tmp` once a minute old).
 
+:func:`same_file` tells whether two names are one file (links included,
+or one path once resolved when the file is not there yet).
+
 :class:`GrowingFile` is the other way to write a file: line by line as a
 session goes (the shell's `--log`), into `NAME.part`, renamed over NAME
 when it is closed; a killed writer leaves `NAME.part` with every line it

@@ -21,7 +21,9 @@ stops the script, which exits with status 130.
 as it ends, and renames it FILE when the shell ends, SIGTERM and SIGHUP
 included (status 128 + the signal); a SIGKILL leaves FILE.part whole up to
 its last line. A log that names an input (the script, the blocks file,
-standard input) is refused before the session starts.
+standard input) is refused before the session starts; a word that names it
+during the session (INCLUDE, SAVE, RESTORE: :attr:`Forth.guarded_files`) is
+refused, and the log then stays in FILE.part, the user's FILE kept.
 """
 
 from __future__ import annotations
