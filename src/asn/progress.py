@@ -64,9 +64,12 @@ class Progress:
             if done >= total or time.monotonic() - self.started < self.delay:
                 return
             self._open(total)
-        self._counter.total = total
-        self._counter.items_completed = min(done, total)
-        self._bar.invalidate()
+        bar, counter = self._bar, self._counter  # a Ctrl-C may close the bar meanwhile
+        if bar is None:
+            return
+        counter.total = total
+        counter.items_completed = min(done, total)
+        bar.invalidate()
 
     def _open(self, total: int) -> None:
         from prompt_toolkit.input import create_pipe_input

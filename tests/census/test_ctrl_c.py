@@ -3,6 +3,12 @@ the tasks they run are not waited for and the pending ones are cancelled."""
 
 import subprocess
 import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+
+from asn.census.runners import execute
 
 CHILD = """
 import time
@@ -24,3 +30,20 @@ def test_ctrl_c_ends_the_workers_instead_of_waiting_for_their_tasks():
     done = subprocess.run([sys.executable, "-c", CHILD], capture_output=True, text=True, timeout=30)
     assert (done.stdout, done.returncode) == ("interrupted\n", 0)
     assert "Traceback" not in done.stderr
+
+
+def test_ctrl_c_cancels_the_tasks_not_begun_on_any_executor():
+    ran = []
+
+    def task(n):
+        ran.append(n)
+        time.sleep(0.2 if n else 0)
+        return {}
+
+    def stop(done, total):
+        raise KeyboardInterrupt
+
+    with ThreadPoolExecutor(1) as pool:
+        with pytest.raises(KeyboardInterrupt):
+            execute(task, list(range(6)), [1] * 6, executor=pool, progress=stop)
+    assert ran == [0, 1] or ran == [0]  # the task under way ends; none after it begins

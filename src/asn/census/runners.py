@@ -208,10 +208,15 @@ def _on(executor: Executor, function, tasks: Sequence, costs: Sequence[int], tel
     """The tasks' results from `executor`, progress told as each task ends."""
     futures = {executor.submit(function, task): i for i, task in enumerate(tasks)}
     results: list = [None] * len(tasks)
-    for future in as_completed(futures):
-        i = futures[future]
-        results[i] = future.result()
-        tell(costs[i])
+    try:
+        for future in as_completed(futures):
+            i = futures[future]
+            results[i] = future.result()
+            tell(costs[i])
+    except BaseException:  # Ctrl-C, or a task failed: the tasks not begun are cancelled
+        for future in futures:
+            future.cancel()
+        raise
     return results
 
 
