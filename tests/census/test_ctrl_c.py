@@ -47,3 +47,33 @@ def test_ctrl_c_cancels_the_tasks_not_begun_on_any_executor():
         with pytest.raises(KeyboardInterrupt):
             execute(task, list(range(6)), [1] * 6, executor=pool, progress=stop)
     assert ran == [0, 1] or ran == [0]  # the task under way ends; none after it begins
+
+
+POOL = """
+import time
+from asn.census.runners import execute
+
+try:
+    execute(time.sleep, [60, 0.01, 0.01], [1] * 3, workers=2)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+    time.sleep(0.5)  # what the workers would print, printed by now
+"""
+
+
+def test_a_real_ctrl_c_reaches_the_parent_only_and_no_worker_prints_a_traceback():
+    import os
+    import signal
+
+    child = subprocess.Popen(
+        [sys.executable, "-c", POOL],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,  # its own process group, as a terminal's job
+    )
+    time.sleep(4)  # the pool started, a worker idle, one on its 60 s task
+    os.killpg(child.pid, signal.SIGINT)  # Ctrl-C: the whole group
+    out, err = child.communicate(timeout=30)
+    assert out == "interrupted\n"
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err

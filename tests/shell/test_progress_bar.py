@@ -202,3 +202,54 @@ def test_ctrl_c_takes_the_bar_away_at_once_and_it_draws_no_more():
     )
     assert done.stderr == ""
     assert done.stdout == "gone still\ninterrupted\nhandler kept\n"
+
+
+DEFAULT = """
+import io, os, signal, time
+from asn.progress import Progress
+
+class Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+signal.signal(signal.SIGINT, signal.SIG_DFL)
+try:
+    with Progress("census", stream=Terminal(), delay=0.0) as bar:
+        bar(5, 10)
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(5)
+except KeyboardInterrupt:
+    print("interrupted", "gone" if not bar.shown else "shown")
+print("default" if signal.getsignal(signal.SIGINT) is signal.SIG_DFL else "changed")
+"""
+
+
+def test_ctrl_c_with_no_python_handler_still_interrupts_and_restores_it():
+    done = subprocess.run(
+        [sys.executable, "-c", DEFAULT],
+        stdin=subprocess.DEVNULL,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert (done.stdout, done.stderr) == ("interrupted gone\ndefault\n", "")
+
+
+def test_a_bar_drawn_from_another_thread_leaves_ctrl_c_to_the_main_thread():
+    import signal
+    import threading
+
+    seen = []
+
+    def job():
+        with Progress("census", stream=Terminal(), delay=0.0) as bar:
+            bar(5, 10)
+            seen.append(bar.shown)
+        seen.append(bar.shown)
+
+    before = signal.getsignal(signal.SIGINT)
+    worker = threading.Thread(target=job)
+    worker.start()
+    worker.join(timeout=30)
+    assert seen == [True, False]
+    assert signal.getsignal(signal.SIGINT) is before

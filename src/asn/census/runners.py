@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import contextlib
 import os
-import signal
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from typing import Any
@@ -173,7 +172,7 @@ def execute(
         ]
     if executor is not None:
         return _on(executor, function, tasks, costs, tell)
-    pool = ProcessPoolExecutor(max_workers=min(workers, len(tasks)), initializer=_no_sigint)
+    pool = ProcessPoolExecutor(max_workers=min(workers, len(tasks)))
     try:
         return _on(pool, function, tasks, costs, tell)
     except KeyboardInterrupt:  # Ctrl-C: the tasks running are dropped, not waited for
@@ -181,11 +180,6 @@ def execute(
         raise
     finally:
         pool.shutdown(cancel_futures=True)
-
-
-def _no_sigint() -> None:
-    """A worker ignores Ctrl-C: the parent hears it and ends the pool."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _terminate(pool: ProcessPoolExecutor) -> None:
