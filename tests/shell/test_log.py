@@ -378,3 +378,15 @@ def test_a_session_whose_listing_cannot_load_leaves_the_last_log(tmp_path):
     assert done.stderr.startswith("asn: ") and len(done.stderr.splitlines()) == 1
     assert (tmp_path / "session.log").read_text() == "the last session\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["one.fb", "session.log"]
+
+
+def test_without_a_log_a_word_may_name_any_file(tmp_path):
+    import io
+
+    from asn.forth.interpreter import Forth
+
+    lib = tmp_path / "lib.fs"
+    lib.write_text("1 2 +\n")
+    forth = Forth(out=io.StringIO())
+    forth.interpret(f"INCLUDE {lib}")
+    assert (forth.stack, forth.guarded_named) == ([3], False)
