@@ -123,3 +123,9 @@ def test_an_experiment_in_fixed_point_only_says_so():
         return {}
 
     assert arithmetic_default(fixed_only) == "this experiment runs in fixed point only"
+
+
+def test_an_experiment_not_named_points_to_the_docs_for_its_default():
+    from asn.commands.experiments.common import arithmetic_default
+
+    assert arithmetic_default(None) == "default: the experiment's own, docs/EXPERIMENTS.md"

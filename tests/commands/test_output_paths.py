@@ -92,3 +92,33 @@ def test_gantry_refuses_its_json_target_before_it_runs(tmp_path, capsys):
         "",
         f"asn experiment gantry: cannot write {path}: it is not a regular file\n",
     )
+
+
+def test_an_experiments_refused_json_is_its_exit_status(tmp_path, capsys):
+    path = tmp_path / "a.json"
+    fifo(path)
+    assert main(["experiment", "arithmetic", "--count", "1", "--json", str(path)]) == 2
+    assert capsys.readouterr().err == (
+        f"asn experiment arithmetic: cannot write {path}: it is not a regular file\n"
+    )
+
+
+@pytest.mark.parametrize(
+    "argv, name",
+    [(POLE, "pole.png"), (["experiment", "gantry", "--count", "1"], "gantry-trajectory.png")],
+    ids=["pole", "gantry"],
+)
+def test_a_figure_a_write_would_refuse_is_refused_before_the_run(tmp_path, capsys, argv, name):
+    pytest.importorskip("matplotlib")
+    fifo(tmp_path / name)
+    assert main(argv + ["--plot", str(tmp_path)]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.endswith(
+        f": cannot write {tmp_path / name}: it is not a regular file\n"
+    )
+
+
+def test_pole_tells_its_figure_as_written(tmp_path, capsys):
+    pytest.importorskip("matplotlib")
+    assert main(POLE + ["--plot", str(tmp_path / "figs")]) == 0
+    assert capsys.readouterr().out.endswith(f"\nwrote {tmp_path / 'figs' / 'pole.png'}\n")

@@ -321,7 +321,7 @@ def test_the_command_writes_json_and_pictures(tmp_path, capsys):
     document = json.loads(target.read_text())
     assert document["rnds"] == [45974] and document["gantry"][0]["equal"] == 1
     assert document["session"] == SMALL.replace(learn_steps=(50, 100), frozen_steps=20).as_dict()
-    assert out == lab.format_experiment(document) + (
+    assert out == lab.format_experiment(document) + f"wrote {target}\n" + (
         f"wrote {tmp_path / 'gantry.png'}\nwrote {tmp_path / 'gantry-trajectory.png'}\n"
     )
     distance = math.sqrt(sum(v * v for v in document["crude"]["frozen"][0]["ends"][0]))
