@@ -253,3 +253,10 @@ def test_a_bar_drawn_from_another_thread_leaves_ctrl_c_to_the_main_thread():
     worker.join(timeout=30)
     assert seen == [True, False]
     assert signal.getsignal(signal.SIGINT) is before
+
+
+def test_a_total_that_grows_is_followed():
+    with Progress("report", stream=Terminal(), delay=0.0) as bar:
+        bar(3, 10)
+        bar(5, 20)
+        assert (bar._counter.items_completed, bar._counter.total) == (5, 20)
