@@ -363,3 +363,11 @@ def test_the_toolbar_fits_80_columns_with_its_hint_where_there_is_room(original,
     assert len(text) <= 80
     assert text.endswith(hint) == (value != -32768)  # the hint only where it fits
     assert text.split()[:2] == ["STEP", str(value)]
+
+
+@pytest.mark.parametrize("width, hinted", [(57, True), (58, False)])
+def test_the_hint_is_kept_up_to_exactly_80_columns(width, hinted):
+    from asn.shell.repl import fitted
+
+    text = fitted("x" * width, "(HELP, BYE or Ctrl-D)")  # 57 + 2 + 21 = 80 columns
+    assert text == ("x" * width + "  (HELP, BYE or Ctrl-D)" if hinted else "x" * width)
