@@ -389,7 +389,7 @@ def _is_standard_input(path: str) -> bool:
         return False
 
 
-def _close_log(journal: GrowingFile | None, named: bool = False) -> bool:
+def _close_log(journal: GrowingFile | None, named: bool) -> bool:
     """Rename the log to its name; False (and one line) if that fails.
 
     When a word `named` the log's file (INCLUDE or SAVE, refused), that file
