@@ -12,6 +12,9 @@ refused and left as it is. A write first removes the temporaries a killed
 writer of the same file left behind (`.NAME.PID.XXXXXXXX.tmp` whose PID no
 longer runs, and the older `.NAME.XXXXXXXX.tmp` once a minute old).
 
+:func:`same_file` tells whether two names are one file (links included,
+or one path once resolved when the file is not there yet).
+
 :class:`GrowingFile` is the other way to write a file: line by line as a
 session goes (the shell's `--log`), into `NAME.part`, renamed over NAME
 when it is closed; a killed writer leaves `NAME.part` with every line it
@@ -30,6 +33,16 @@ from pathlib import Path
 
 STALE_AGE = 60.0
 """Seconds after which a temporary file that names no writer counts as left behind."""
+
+
+def same_file(a: str | os.PathLike, b: str | os.PathLike) -> bool:
+    """Whether `a` and `b` name one file: the same inode when both exist (a
+    link, a hard link), else the same path once symlinks are resolved (a
+    file not made yet)."""
+    try:
+        return os.path.samefile(a, b)
+    except (OSError, ValueError):
+        return os.path.realpath(a) == os.path.realpath(b)
 
 
 class FileWriteError(OSError):
@@ -205,8 +218,9 @@ class GrowingFile:
         with contextlib.suppress(OSError):
             os.unlink(self.part)
 
-    def close(self) -> None:
-        """Write the rest and rename `NAME.part` over NAME; FileWriteError if not."""
+    def close(self, *, keep_part: bool = False) -> None:
+        """Write the rest and rename `NAME.part` over NAME (with `keep_part`,
+        leave it `NAME.part`, NAME untouched); FileWriteError if not."""
         if self._fd is None:
             return
         try:
@@ -215,6 +229,8 @@ class GrowingFile:
         finally:
             fd, self._fd = self._fd, None
             os.close(fd)
+        if keep_part:
+            return
         try:
             os.replace(self.part, self.target)
         except OSError as e:

@@ -21,11 +21,15 @@ def test_asn_help_is_the_shell_parsers_help(word, capsys, top_help):
     assert capsys.readouterr().out == top_help
 
 
-def test_asn_shell_help_is_the_same_text(capsys, top_help):
+def test_asn_shell_help_is_the_shells_own_usage(capsys, top_help):
     with pytest.raises(SystemExit) as exit_info:
         main(["shell", "--help"])
     assert exit_info.value.code == 0
-    assert capsys.readouterr().out == top_help
+    text = capsys.readouterr().out
+    assert text == shell_parser("asn shell").format_help()
+    assert text.startswith("usage: asn shell [-h] ") and "subcommands (" not in text
+    assert _options(shell_parser("asn shell")) == _options(shell_parser())
+    assert "asn FILE [options]" in " ".join(text.split())
 
 
 @pytest.mark.parametrize("option", _options(shell_parser()))
@@ -95,3 +99,33 @@ def test_replay_quiet_prints_only_the_score(capsys):
     assert main(["replay", "--quiet"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines == ["", lines[-1]] and lines[-1].startswith("Reproduced 1498 of 1498 ")
+
+
+@pytest.mark.parametrize(
+    "name", ["actuator", "arithmetic", "critic", "goal", "layers", "representation"]
+)
+def test_arithmetics_help_gives_the_experiments_own_default(name, capsys):
+    import importlib
+    import inspect
+
+    library = importlib.import_module(f"asn.experiments.{name}")
+    default = inspect.signature(library.run).parameters["arithmetic"].default
+    with pytest.raises(SystemExit):
+        main(["experiment", name, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert f"float64 or both, side by side (default: {default})" in text
+
+
+def test_an_experiment_in_fixed_point_only_says_so():
+    from asn.commands.experiments.common import arithmetic_default
+
+    def fixed_only(count=None, **job):
+        return {}
+
+    assert arithmetic_default(fixed_only) == "this experiment runs in fixed point only"
+
+
+def test_an_experiment_not_named_points_to_the_docs_for_its_default():
+    from asn.commands.experiments.common import arithmetic_default
+
+    assert arithmetic_default(None) == "default: the experiment's own, docs/EXPERIMENTS.md"

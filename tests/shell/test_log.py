@@ -1,4 +1,4 @@
-"""`asn --log FILE`: never over an input, written as the session goes, kept when the shell is killed.
+"""`asn --log FILE`: never over an input, written as the session goes, kept when killed.
 
 Real `asn` processes: a log that names the script, the blocks file or
 standard input is refused before anything runs; the log grows line by line
@@ -320,3 +320,73 @@ def test_the_signal_handlers_are_the_callers_again_after_a_logged_session(tmp_pa
     before = {n: signal.getsignal(n) for n in (signal.SIGTERM, signal.SIGHUP)}
     assert run_shell(str(tmp_path / "s.fs"), log=str(tmp_path / "s.log")) == 0
     assert {n: signal.getsignal(n) for n in before} == before
+
+
+# == a word that names the log is refused, and both files are kept ===================
+@pytest.mark.parametrize(
+    "script, named, error",
+    [
+        (
+            "INCLUDE lib.fs\n1 .\n",
+            "lib.fs",
+            "INCLUDE lib.fs: IS THE SESSION'S LOG lib.fs, NOT TOUCHED",
+        ),
+        ("SAVE st\n1 .\n", "st.json", "SAVE st.json: IS THE SESSION'S LOG st.json, NOT TOUCHED"),
+        (
+            "RESTORE st\n1 .\n",
+            "st.json",
+            "RESTORE st.json: IS THE SESSION'S LOG st.json, NOT TOUCHED",
+        ),
+    ],
+)
+def test_a_word_naming_the_log_is_refused_and_the_log_kept_beside_the_file(
+    tmp_path, script, named, error
+):
+    (tmp_path / "main.fs").write_text(script)
+    (tmp_path / named).write_text("2 3 + .\n")
+    done = asn("main.fs", "--log", named, "--strict", cwd=tmp_path)
+    assert done.returncode == 1  # the refused line counts as failed
+    assert f"OK {script.splitlines()[0]}\n{error}\nOK 1 .\n1 OK \n" == done.stdout
+    assert (tmp_path / named).read_text() == "2 3 + .\n"
+    part = tmp_path / f"{named}.part"
+    assert part.read_text() == done.stdout
+    assert done.stderr == f"asn: the log is kept in {part}: {named} is a file the session named\n"
+
+
+def test_a_save_naming_the_log_through_a_link_is_refused(tmp_path):
+    (tmp_path / "st.json").write_text("{}")
+    (tmp_path / "link.json").symlink_to(tmp_path / "st.json")
+    done = asn("--log", "st.json", stdin="SAVE link\n", cwd=tmp_path)
+    assert "SAVE link.json: IS THE SESSION'S LOG st.json, NOT TOUCHED\n" in done.stdout
+    assert (tmp_path / "st.json").read_text() == "{}"
+
+
+def test_a_session_naming_no_log_renames_its_log_as_before(tmp_path):
+    done = asn("--log", "session.log", stdin="SAVE st\n", cwd=tmp_path)
+    assert done.returncode == 0 and done.stderr == ""
+    assert (tmp_path / "session.log").read_text() == done.stdout
+    assert (tmp_path / "st.json").exists()
+
+
+def test_a_session_whose_listing_cannot_load_leaves_the_last_log(tmp_path):
+    """`--original --blocks` on a one-block file cannot load the listing: no
+    session ran, so the previous log is neither emptied nor left as .part."""
+    (tmp_path / "one.fb").write_bytes(b" " * 1024)
+    (tmp_path / "session.log").write_text("the last session\n")
+    done = asn("--original", "--blocks", "one.fb", "--log", "session.log", cwd=tmp_path)
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.startswith("asn: ") and len(done.stderr.splitlines()) == 1
+    assert (tmp_path / "session.log").read_text() == "the last session\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["one.fb", "session.log"]
+
+
+def test_without_a_log_a_word_may_name_any_file(tmp_path):
+    import io
+
+    from asn.forth.interpreter import Forth
+
+    lib = tmp_path / "lib.fs"
+    lib.write_text("1 2 +\n")
+    forth = Forth(out=io.StringIO())
+    forth.interpret(f"INCLUDE {lib}")
+    assert (forth.stack, forth.guarded_named) == ([3], False)

@@ -13,6 +13,7 @@ takes as its states: all, a count spread over 0..65535, or the states named.
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
@@ -206,8 +207,19 @@ def execute(
     pool = ProcessPoolExecutor(max_workers=min(workers, len(tasks)))
     try:
         return _on(pool, function, tasks, costs, tell)
+    except KeyboardInterrupt:  # Ctrl-C: the tasks running are dropped, not waited for
+        _terminate(pool)
+        raise
     finally:
         pool.shutdown(cancel_futures=True)
+
+
+def _terminate(pool: ProcessPoolExecutor) -> None:
+    """End the pool's worker processes now (their tasks' results are not wanted)."""
+    processes = getattr(pool, "_processes", None) or {}  # concurrent.futures' own table
+    for process in list(processes.values()):
+        with contextlib.suppress(OSError):
+            process.terminate()
 
 
 def _here(function, here, task, cost: int, tell: Callable[[int], None]) -> dict:
@@ -222,10 +234,15 @@ def _on(executor: Executor, function, tasks: Sequence, costs: Sequence[int], tel
     """The tasks' results from `executor`, progress told as each task ends."""
     futures = {executor.submit(function, task): i for i, task in enumerate(tasks)}
     results: list = [None] * len(tasks)
-    for future in as_completed(futures):
-        i = futures[future]
-        results[i] = future.result()
-        tell(costs[i])
+    try:
+        for future in as_completed(futures):
+            i = futures[future]
+            results[i] = future.result()
+            tell(costs[i])
+    except BaseException:  # Ctrl-C, or a task failed: the tasks not begun are cancelled
+        for future in futures:
+            future.cancel()
+        raise
     return results
 
 

@@ -21,7 +21,9 @@ stops the script, which exits with status 130.
 as it ends, and renames it FILE when the shell ends, SIGTERM and SIGHUP
 included (status 128 + the signal); a SIGKILL leaves FILE.part whole up to
 its last line. A log that names an input (the script, the blocks file,
-standard input) is refused before the session starts.
+standard input) is refused before the session starts; a word that names it
+during the session (INCLUDE, SAVE, RESTORE: :attr:`Forth.guarded_files`) is
+refused, and the log then stays in FILE.part, the user's FILE kept.
 """
 
 from __future__ import annotations
@@ -36,7 +38,7 @@ from typing import TextIO
 
 from asn.core.machine import APPENDIX_A_RND, Machine
 from asn.core.plant import PlantError
-from asn.files import FileWriteError, GrowingFile
+from asn.files import FileWriteError, GrowingFile, same_file
 from asn.forth.interpreter import Bye, Forth, ForthError
 from asn.progress import Progress
 from asn.words.lines import (
@@ -78,7 +80,7 @@ def _bar_for(forth: AsnForth, stream: TextIO) -> Iterator:
     if forth.machine.longv >= 0:
         yield None
         return
-    with Progress("STEPS", stream=stream) as bar:
+    with Progress("STEPS", stream=stream, unit="steps") as bar:
 
         def report(done: int, total: int) -> None:
             bar(done, total)
@@ -117,11 +119,22 @@ def toolbar_text(machine: Machine) -> str:
     """The bottom toolbar: step, position, C and STD, and a remote arm's URL."""
     position = " ".join(str(v) for v in machine.last_position)
     url = getattr(machine.plant, "url", None)
-    remote = f"   PLANT {url}" if url else ""
-    return (
-        f" STEP {machine.nsteps}   POSITION {position}   "
-        f"C= {machine.c}   STD= {machine.std}{remote}   (HELP, BYE or Ctrl-D)"
-    )
+    remote = f"  PLANT {url}" if url else ""
+    fields = f" STEP {machine.nsteps}  POSITION {position}  C= {machine.c}  STD= {machine.std}"
+    return fitted(fields + remote, "(HELP, BYE or Ctrl-D)")
+
+
+TOOLBAR_COLUMNS = 80
+
+
+def fitted(fields: str, hint: str, columns: int = TOOLBAR_COLUMNS) -> str:
+    """The toolbar: its fields, and the hint after them only where it fits in `columns`.
+
+    >>> fitted(" STEP 0", "(BYE)"), fitted(" STEP 0", "(BYE)", columns=10)
+    (' STEP 0  (BYE)', ' STEP 0')
+    """
+    line = f"{fields}  {hint}"
+    return line if len(line) <= columns else fields
 
 
 def toolbar_of(forth: Forth) -> str:
@@ -142,10 +155,8 @@ def listing_toolbar(forth: Forth) -> str:
         return str(forth.memory.fetch(word.data + offset))
 
     position = " ".join(cell_at("POS", 2 * i) for i in range(3))
-    return (
-        f" STEP {cell_at('NSTEPS')}   POSITION {position}   C= {cell_at('C')}   "
-        f"STD= {cell_at('STD')}   (the listing on FORTH-79; BYE or Ctrl-D)"
-    )
+    fields = f" STEP {cell_at('NSTEPS')}  POSITION {position}  C= {cell_at('C')}  "
+    return fitted(fields + f"STD= {cell_at('STD')}", "(FORTH-79; BYE or Ctrl-D)")
 
 
 def _history():
@@ -272,6 +283,8 @@ def _session(file, rnd, strict, interactive, journal, original, blocks, driver) 
         if journal is not None:
             journal.discard()  # no session ran: the last log stays
         return 2
+    if journal is not None:
+        forth.guarded_files = (journal.path, str(journal.part))
     if isinstance(forth, AsnForth):
         show_progress(forth, out)
     status = 2
@@ -286,7 +299,7 @@ def _session(file, rnd, strict, interactive, journal, original, blocks, driver) 
         with contextlib.suppress(OSError):
             out.flush()
         _warn_unsaved(forth)
-        if not _close_log(journal):
+        if not _close_log(journal, forth.guarded_named):
             status = 2
     return status
 
@@ -304,7 +317,7 @@ def _system(out: Output, rnd: int | None, original: bool, blocks: str | None, dr
 
 def _warn_unsaved(forth: Forth) -> None:
     """UPDATEd blocks never written back: say so when the shell ends."""
-    buffers = forth._blocks
+    buffers = forth.opened_blocks
     if buffers is not None and buffers.updated_blocks():
         numbers = " ".join(str(n) for n in buffers.updated_blocks())
         sys.stderr.write(f"asn: blocks {numbers} UPDATEd and not saved (SAVE-BUFFERS or FLUSH)\n")
@@ -339,6 +352,8 @@ def _run_file(forth: Forth, out: Output, file: str, interrupts: Interrupts) -> i
     try:
         with open(file, encoding="utf-8", errors="replace") as f:
             return run_lines(forth, f, out, interrupts)
+    except BrokenPipeError:  # stdout closed (`asn FILE | head`): no error of FILE's
+        raise
     except OSError as e:
         sys.stderr.write(f"asn: cannot read {file}: {e.strerror}\n")
         return -1
@@ -360,18 +375,11 @@ def _log_problem(path: str, file: str | None, blocks: str | None) -> str | None:
 
         blocks = str(shipped_path())
     for name, what in ((file, "the script"), (blocks, "the blocks file")):
-        if name is not None and _same_file(path, name):
+        if name is not None and same_file(path, name):
             return f"it is {what} {name}"
     if _is_standard_input(path):
         return "it is the file standard input reads"
     return None
-
-
-def _same_file(a: str, b: str) -> bool:
-    try:
-        return os.path.samefile(a, b)
-    except (OSError, ValueError):
-        return os.path.realpath(a) == os.path.realpath(b)
 
 
 def _is_standard_input(path: str) -> bool:
@@ -381,12 +389,21 @@ def _is_standard_input(path: str) -> bool:
         return False
 
 
-def _close_log(journal: GrowingFile | None) -> bool:
-    """Rename the log to its name; False (and one line) if that fails."""
+def _close_log(journal: GrowingFile | None, named: bool) -> bool:
+    """Rename the log to its name; False (and one line) if that fails.
+
+    When a word `named` the log's file (INCLUDE or SAVE, refused), that file
+    is the user's: the log stays in FILE.part beside it, and one line says so.
+    """
     if journal is None:
         return True
     try:
-        journal.close()
+        journal.close(keep_part=named)
+        if named:
+            sys.stderr.write(
+                f"asn: the log is kept in {journal.part}: {journal.path} is a file "
+                "the session named\n"
+            )
         return True
     except OSError as e:
         sys.stderr.write(f"asn: cannot write the log {journal.path}: {e.strerror}\n")

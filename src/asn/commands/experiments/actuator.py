@@ -13,7 +13,7 @@ DEFAULT_COUNT = actuator.COUNT
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment actuator`'s options: those every experiment takes."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, actuator.run)
 
 
 def run(args: argparse.Namespace) -> int:

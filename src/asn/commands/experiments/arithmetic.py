@@ -13,7 +13,7 @@ DEFAULT_COUNT = arithmetic.COUNT
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment arithmetic`'s options: those every experiment takes."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, arithmetic.run)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -14,7 +14,7 @@ DEFAULT_COUNT = goal.COUNT
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment goal`'s options: the common ones, the training, the tests."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, goal.run)
     parser.add_argument(
         "--train-steps",
         type=positive_int,

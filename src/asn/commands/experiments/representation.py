@@ -13,7 +13,7 @@ DEFAULT_COUNT = representation.COUNT
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """`asn experiment representation`'s options: those every experiment takes."""
-    add_common(parser, DEFAULT_COUNT)
+    add_common(parser, DEFAULT_COUNT, representation.run)
 
 
 def run(args: argparse.Namespace) -> int:
