@@ -31,8 +31,8 @@ import numpy as np
 from asn.batch import arrays
 from asn.batch.general import FixedLane, FloatHiddenLane, FloatLane, HiddenLane
 from asn.batch.lane1982 import CHUNK, Lane1982
+from asn.cells import N_STATES, cell, do_count
 from asn.core.config import Config
-from asn.core.fixedpoint import N_STATES, cell, do_count
 
 __all__ = ["Batch", "engine"]
 

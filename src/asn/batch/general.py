@@ -37,9 +37,9 @@ import numpy as np
 
 from asn.batch import arrays
 from asn.batch import evaluation as batch_evaluation
+from asn.cells import cell
 from asn.core import encoders
 from asn.core.evaluation import reads
-from asn.core.fixedpoint import cell
 
 if TYPE_CHECKING:  # the lanes step a Batch's machines; the Batch picks its lane
     from asn.batch.batch import Batch

@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 
+from asn.cells import N_STATES
 from asn.census import CELL_RANGE, TAIL, parse_ints, parse_states, spread_states
 from asn.core.config import OPTIONS, OPTIONS_BY_NAME, Config, Option
-from asn.core.fixedpoint import N_STATES
 
 Check = Callable[[str], int]
 

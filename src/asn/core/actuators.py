@@ -52,7 +52,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from asn.core.fixedpoint import add, mul, star_e
+from asn.cells import add, mul, star_e
 
 if TYPE_CHECKING:  # the configuration names its actuator from this module's table
     from asn.core.config import Config

@@ -61,7 +61,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from asn.core.fixedpoint import cell, clamp, star_slash
+from asn.cells import cell, clamp, star_slash
 
 if TYPE_CHECKING:  # the configuration names its encoder from this module's table
     from asn.core.config import Config

@@ -55,7 +55,7 @@ from typing import TextIO
 
 from asn.cells import Random, cell
 from asn.core import arithmetic, fastpath, layers, persistence, printing
-from asn.core.actuators import block
+from asn.core.actuators import actuator_of, block
 from asn.core.config import Config
 from asn.core.evaluation import VEXP, Learning, reads
 from asn.core.network import Exponents, Tracer
@@ -209,7 +209,7 @@ class Machine(MachineViews):
 
         With the "variable" actuator the moves are the activations S + GAUSS.
         """
-        if self.config.actuator == "variable":
+        if actuator_of(self.config).by_activation:
             return list(self.network.a)
         return self.arith.moves(self.network.y, self.exps.yexp)
 

@@ -44,9 +44,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from asn.cells import N_STATES
 from asn.census import FROZEN_STARTS, TAIL, learn, period
 from asn.core.config import RANGE, Config
-from asn.core.fixedpoint import N_STATES
 from asn.experiments import Experiment
 from asn.experiments.common import (
     ARITHMETIC_TITLES,

@@ -31,10 +31,10 @@ from __future__ import annotations
 import numpy as np
 
 from asn.batch.arrays import encode as encode_array
+from asn.cells import N_STATES
 from asn.census import APPENDIX_A, Session
 from asn.core.config import RANGE, Config
 from asn.core.encoders import ENCODER_FORMS
-from asn.core.fixedpoint import N_STATES
 from asn.experiments import Experiment
 from asn.experiments.common import (
     Task,

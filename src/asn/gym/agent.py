@@ -13,9 +13,9 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 
+from asn.cells import Random, cell
 from asn.core.config import CELL_MAX, CELL_MIN, RANGE, Config
-from asn.core.encoders import boxes, ramps, tiles
-from asn.core.fixedpoint import Random, cell
+from asn.core.encoders import position_inputs
 from asn.core.machine import APPENDIX_A_RND
 from asn.core.network import Network
 from asn.gym.env import check_int_in
@@ -29,7 +29,7 @@ class ASNAgent:
     ``act(observation)`` encodes the observation as SENSE does (block 313,
     or the boxes and tiles of :mod:`asn.core.encoders`; every observation entry
     is a "joint") into the network's X, runs CALC-ACT with its own
-    :class:`asn.core.fixedpoint.Random` (``rnd``), and returns the action of
+    :class:`asn.cells.Random` (``rnd``), and returns the action of
     each cell's Y: with three choices Y = -1, 0, +1 is index 0, 1, 2; with
     two, index 1 where Y = +1 and 0 otherwise. ``learn(reward)`` is
     UPDATE-WS with R = the reward truncated to a cell (the environment's
@@ -109,12 +109,7 @@ class ASNAgent:
         return [int(v) for v in np.trunc(scaled)]
 
     def _encode(self, cells: list[int]) -> list[int]:
-        config = self.config
-        if config.encoder == "ramps":
-            return ramps(cells)
-        if config.encoder == "boxes":
-            return boxes(cells, config.boxes)
-        return tiles(cells, config.tilings, config.tiles)
+        return position_inputs(self.config, cells)
 
     def _action(self, ys: list[int]) -> Any:
         indices = []

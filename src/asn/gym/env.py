@@ -15,8 +15,9 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.error import InvalidAction, ResetNeeded
 
+from asn.cells import sub
+from asn.core.actuators import actuator_of
 from asn.core.config import CELL_MAX, CELL_MIN, RANGE, Config
-from asn.core.fixedpoint import sub
 from asn.core.plant import CartesianManipulator
 
 ENV_ID = "asn/Manipulator-v0"
@@ -30,7 +31,7 @@ _RESET_KEYS = ("start", "goal")
 def _env_config(options: dict[str, Any]) -> Config:
     """The general core's options for the plant: moves -1, 0, +1, in cells."""
     config = Config.from_options(**options)
-    if config.actuator == "variable":
+    if actuator_of(config).by_activation:
         raise ValueError(
             "asn/Manipulator-v0's actions are moves -1, 0, +1: the "
             "'variable' actuator (moves by activation) is not offered"

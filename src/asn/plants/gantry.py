@@ -24,7 +24,7 @@ import struct
 import zlib
 from collections.abc import Sequence
 
-from asn.core.fixedpoint import add, cell, star_slash, sub
+from asn.cells import add, cell, star_slash, sub
 from asn.core.plant import Joints, PlantError, axis_cells
 
 COUNT = 0.001

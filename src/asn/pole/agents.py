@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from asn.core.fixedpoint import Random
+from asn.cells import Random
 from asn.pole import cartpole as pole
 from asn.pole import fixed as ase_fixed
 from asn.pole import scoring

@@ -35,7 +35,7 @@ from types import ModuleType
 
 import numpy as np
 
-from asn.core.fixedpoint import scaling, star_e, sub
+from asn.cells import scaling, star_e, sub
 from asn.pole import ace as critic_module
 from asn.pole import ase as ase_module
 from asn.pole import baselines

@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from asn.core.fixedpoint import Random
+from asn.cells import Random
 from asn.pole import cartpole as pole
 from asn.pole import fixed as ase_fixed
 from asn.pole import kernel as pole_kernel

@@ -32,9 +32,9 @@ from collections.abc import Callable
 from contextlib import AbstractContextManager as ContextManager
 from typing import Any
 
+from asn.cells import cell, clamp, star_e, ten_pow, ucell
 from asn.core import printing
 from asn.core.config import OPTIONS, RANGE, Option
-from asn.core.fixedpoint import cell, clamp, star_e, ten_pow, ucell
 from asn.core.machine import VARIABLES, Machine
 from asn.core.plant import PlantError
 from asn.core.state import StateFileError, read_state

@@ -21,7 +21,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 
-from asn.core.fixedpoint import cell
+from asn.cells import cell
 from asn.core.plant import PlantError
 from asn.plants.remote.links import Link, LinkError, LinkTimeout
 from asn.plants.remote.protocol import (

@@ -47,7 +47,7 @@ from collections.abc import Sequence
 from contextlib import contextmanager
 from typing import Any
 
-from asn.core.fixedpoint import add, cell, star_slash, sub
+from asn.cells import add, cell, star_slash, sub
 from asn.core.plant import Joints, PlantError, axis_cells
 from asn.plants.remote.links import LineTooLong, Link, LinkError, LinkTimeout, SerialLink
 
