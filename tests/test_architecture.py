@@ -240,3 +240,69 @@ def test_the_command_and_the_shell_may_import_each_other_and_the_plots():
         "asn.__main__": "from asn.commands import main\n",
     }
     assert import_violations(allowed) == []
+
+
+# == the floors: every arrow points down ============================================
+
+# Each room's floor (ARCHITECTURE.md draws them). A room imports only rooms
+# on floors below its own, so no arrow runs back up and no package cycle can
+# form. The faces (asn, asn.plant, asn.remote) re-export names for users.
+FLOORS = {
+    "asn.cells": 0,
+    "asn.files": 0,
+    "asn.progress": 0,
+    "asn.core": 1,
+    "asn.forth": 1,
+    "asn.pole": 1,
+    "asn.batch": 2,
+    "asn.words": 2,
+    "asn.plants": 2,
+    "asn.plant": 2,
+    "asn.census": 3,
+    "asn.gym": 3,
+    "asn.appendix": 3,
+    "asn.remote": 3,
+    "asn.experiments": 4,
+    "asn": 4,
+    "asn.plots": 5,
+    "asn.shell": 5,
+    "asn.commands": 6,
+    "asn.__main__": 7,
+}
+
+
+def upward_imports(modules: dict[str, str]) -> list[str]:
+    """Every import of a room on the same floor or above, as 'module imports name'."""
+    bad = []
+    for module, source in modules.items():
+        room = _room(module)
+        for name in sorted(_imports(source)):
+            target = _room(name)
+            if target == room or name == "asn.__version__":
+                continue
+            if room not in FLOORS or target not in FLOORS:
+                bad.append(f"{module} imports {name} (a room with no floor: add it to FLOORS)")
+            elif FLOORS[target] >= FLOORS[room]:
+                bad.append(f"{module} imports {name} (floor {FLOORS[target]} from {FLOORS[room]})")
+    return bad
+
+
+def test_every_import_points_down_a_floor():
+    assert upward_imports(MODULES) == []
+
+
+def test_every_room_has_a_floor():
+    assert {_room(m) for m in MODULES} == set(FLOORS)
+
+
+UPWARD = [
+    ("asn.cells.up", "from asn.core import config\n"),  # ground imports floor 1
+    ("asn.core.side", "from asn.forth import memory\n"),  # same floor
+    ("asn.experiments.back", "def f():\n    from asn.shell import repl\n"),
+    ("asn.newroom", "from asn.core import config\n"),  # a room with no floor
+]
+
+
+@pytest.mark.parametrize("module, source", UPWARD, ids=[m for m, _ in UPWARD])
+def test_an_upward_import_would_fail(module, source):
+    assert upward_imports({**MODULES, module: source}) != []

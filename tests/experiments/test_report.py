@@ -1,6 +1,6 @@
 """`asn report`: the sections run in turn and timed, the page they make,
 the command lines they carry (the command itself on a tiny configuration:
-tests/experiments/test_registry.py)."""
+tests/experiments/test_experiment_registry.py)."""
 
 
 import pytest
