@@ -13,7 +13,7 @@ OLD = [
     ("asn.core.fixedpoint", "star_slash", "asn.cells.scalar"),
     ("asn.core.fixedpoint", "Random", "asn.cells.scalar"),
     ("asn.core.fixedpoint", "N_STATES", "asn.cells.scalar"),
-    ("asn.batch", "Batch", "asn.batch.general"),
+    ("asn.batch", "Batch", "asn.batch.batch"),
     ("asn.batch", "CHUNK", "asn.batch.lane1982"),
     ("asn.batch", "N_STATES", "asn.cells.scalar"),
     ("asn.batch", "RECORDABLE", "asn.batch.arrays"),
@@ -37,6 +37,13 @@ OLD = [
 def test_an_old_name_is_the_new_one(module, name, home):
     old = getattr(importlib.import_module(module), name)
     assert old is getattr(importlib.import_module(home), name)
+
+
+@pytest.mark.parametrize("name", ["Batch", "GeneralBatch", "engine"])
+def test_the_batch_s_old_module_names_its_new_home(name):
+    general = importlib.import_module("asn.batch.general")
+    with pytest.raises(ImportError, match=r"asn\.batch\.(Batch|engine) \(module asn\.batch\.batch\)"):
+        getattr(general, name)
 
 
 def test_every_name_the_old_fixedpoint_had_is_there():

@@ -337,7 +337,8 @@ def test_the_shell_toolbar_names_a_remote_arm(server):
     assert "PLANT" not in toolbar_text(Machine())
     with connect(server.url) as arm:
         text = toolbar_text(Machine(plant=arm))
-    assert f"STD= 200   PLANT {server.url}   (HELP" in text
+    assert f"STD= 200  PLANT {server.url}" in text  # the hint follows where 80 columns allow
+    assert len(text) <= 80
 
 
 def test_an_overlong_first_line_is_drained_then_refused_cleanly(server):
