@@ -44,8 +44,15 @@ from asn.cells.tables import (
     spread_table,
 )
 from asn.core.actuators import actuator_of, float_drive
-from asn.core.config import RANGE, Config
-from asn.core.encoders import ON, inputs_in_order
+from asn.core.config import Config
+from asn.core.encoders import (
+    ENCODER_FORMS,
+    ON,
+    inputs_in_order,
+)
+from asn.core.encoders import ramps_array as ramps
+from asn.core.encoders import tiles_array as tiles
+from asn.core.encoders import velocity_ramps_array as velocity_ramps
 
 __all__ = [
     "DRAWS",
@@ -91,7 +98,6 @@ __all__ = [
 _I16, _I32, _F32 = np.int16, np.int32, np.float32
 
 RECORDABLE = ("position", "payoff", "reinforcement", "distance2")
-_SPAN = 2 * RANGE
 
 
 # -- shapes ---------------------------------------------------------------------
@@ -252,43 +258,8 @@ class Ramps:
         return ramp_pair(q, 25, out)
 
 
-def ramps(positions) -> np.ndarray:
-    """SENSE's two ramps per joint, for int cells of shape (joints, ...): (2*joints, ...).
-
-    >>> ramps([[10], [0], [-110]]).ravel().tolist()
-    [12, 38, 25, 25, 100, 0]
-    """
-    p = wrap(positions)
-    out = np.empty((2 * p.shape[0],) + p.shape[1:], _I16)
-    return ramp_pair(star_slash(p, 100, 75), 25, out)
-
-
-def velocity_ramps(velocities, limit: int) -> np.ndarray:
-    """Two ramps per joint over -limit..limit: `v -50 L */ 50 + CLAMP`, `v 50 L */ 50 + CLAMP`."""
-    v = wrap(velocities)
-    out = np.empty((2 * v.shape[0],) + v.shape[1:], _I16)
-    return ramp_pair(star_slash(v, 50, limit), 50, out)
-
-
-def tiles(positions, tilings: int, n: int) -> np.ndarray:
-    """CMAC over int cells (joints, ...): (joints*T*n, ...), as :func:`asn.core.encoders.tiles`.
-
-    Tile of tiling t: ((p + 100) n T - 200 t) // (200 T), held in 0..n-1;
-    its input is 100 // T. Boxes are one tiling.
-    """
-    p = np.asarray(positions, dtype=np.int64)
-    t = np.arange(tilings, dtype=np.int64).reshape((1, tilings) + (1,) * (p.ndim - 1))
-    index = ((p[:, None] + RANGE) * (n * tilings) - _SPAN * t) // (_SPAN * tilings)
-    index = np.clip(index, 0, n - 1)
-    slots = np.arange(n, dtype=np.int64).reshape((1, 1, n) + (1,) * (p.ndim - 1))
-    on = (index[:, :, None] == slots).astype(_I16) * _I16(ON // tilings)
-    return on.reshape((p.shape[0] * tilings * n,) + p.shape[1:])
-
-
 ARRAY_ENCODERS: dict[str, Callable[[Config, np.ndarray], np.ndarray]] = {
-    "ramps": lambda config, positions: ramps(positions),
-    "boxes": lambda config, positions: tiles(positions, 1, config.boxes),
-    "tiles": lambda config, positions: tiles(positions, config.tilings, config.tiles),
+    name: form.array for name, form in ENCODER_FORMS.items()
 }
 """The array form of each encoder of :data:`asn.core.encoders.ENCODER_FORMS`, by its name:
 int cells (joints, ...) to int16 inputs (inputs, ...)."""

@@ -9,12 +9,12 @@ an input vector: the network never learns what its inputs mean.
 Every encoder comes in three forms that compute the same thing:
 a scalar form on plain int cells (one machine, here), an array form on
 int16 cells with the joints on the first axis and any machines after it
-(:data:`asn.batch.arrays.ARRAY_ENCODERS`), and a float64 form (``encode_float``, see
+(``array``, which the batch calls), and a float64 form (``encode_float``, see
 :mod:`asn.core.config`'s "The float variant"). :data:`ENCODER_FORMS` names
-each encoder once, with its size and its scalar and float forms; the
-configuration's choices are its names, and no caller asks which encoder it
-has. The array form sits in :mod:`asn.batch.arrays` (core does not import
-batch) under the same name; a test holds the two tables to the same names.
+each encoder once, with its size and its scalar, array (the batch's, on
+the cells floor's array `*/`) and float forms; the configuration's choices
+are its names, and no caller asks which encoder it has. Adding an encoder
+is one entry.
 
 Inputs are in X's fixed point (XEXP -2: 100 is 1.00), and come in this
 order: the position's inputs joint by joint, then (``goal_inputs``) the
@@ -62,6 +62,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from asn.cells import cell, clamp, star_slash
+from asn.cells.arrays import ramp_pair, wrap
+from asn.cells.arrays import star_slash as star_slash_array
 
 if TYPE_CHECKING:  # the configuration names its encoder from this module's table
     from asn.core.config import Config
@@ -79,6 +81,9 @@ __all__ = [
     "boxes",
     "tiles",
     "velocity_ramps",
+    "ramps_array",
+    "tiles_array",
+    "velocity_ramps_array",
     "tile_index",
     "check_parts",
     "inputs_in_order",
@@ -275,6 +280,42 @@ def encode_float(config: Config, positions, goals=None, velocities=None) -> np.n
 # -- the registry: every encoder once -------------------------------------------
 
 
+# -- the array forms: int cells (joints, ...) to int16 inputs (inputs, ...) -----
+
+
+def ramps_array(positions) -> np.ndarray:
+    """SENSE's two ramps per joint, for int cells of shape (joints, ...): (2*joints, ...).
+
+    >>> ramps_array([[10], [0], [-110]]).ravel().tolist()
+    [12, 38, 25, 25, 100, 0]
+    """
+    p = wrap(positions)
+    out = np.empty((2 * p.shape[0],) + p.shape[1:], np.int16)
+    return ramp_pair(star_slash_array(p, 100, 75), 25, out)
+
+
+def velocity_ramps_array(velocities, limit: int) -> np.ndarray:
+    """Two ramps per joint over -limit..limit: `v -50 L */ 50 + CLAMP`, `v 50 L */ 50 + CLAMP`."""
+    v = wrap(velocities)
+    out = np.empty((2 * v.shape[0],) + v.shape[1:], np.int16)
+    return ramp_pair(star_slash_array(v, 50, limit), 50, out)
+
+
+def tiles_array(positions, tilings: int, n: int) -> np.ndarray:
+    """CMAC over int cells (joints, ...): (joints*T*n, ...), as :func:`tiles`.
+
+    Tile of tiling t: ((p + 100) n T - 200 t) // (200 T), held in 0..n-1;
+    its input is 100 // T. Boxes are one tiling.
+    """
+    p = np.asarray(positions, dtype=np.int64)
+    t = np.arange(tilings, dtype=np.int64).reshape((1, tilings) + (1,) * (p.ndim - 1))
+    index = ((p[:, None] + RANGE) * (n * tilings) - _SPAN * t) // (_SPAN * tilings)
+    index = np.clip(index, 0, n - 1)
+    slots = np.arange(n, dtype=np.int64).reshape((1, 1, n) + (1,) * (p.ndim - 1))
+    on = (index[:, :, None] == slots).astype(np.int16) * np.int16(ON // tilings)
+    return on.reshape((p.shape[0] * tilings * n,) + p.shape[1:])
+
+
 @dataclass(frozen=True)
 class Encoder:
     """One position encoder: the options it reads, its size, its scalar and float forms.
@@ -282,12 +323,14 @@ class Encoder:
     ``reads`` names the options that size it (in the order a label shows
     them: "tiles 4x5"); ``size(config)`` is its inputs per joint;
     ``scalar(config, position)`` its inputs as cells (:func:`position_inputs`);
-    ``floats(config, positions)`` its float64 inputs of positions (joints, ...).
+    ``array(config, positions)`` its int16 inputs of int cells (joints, ...),
+    the batch's form; ``floats(config, positions)`` its float64 inputs.
     """
 
     reads: tuple[str, ...]
     size: Callable[[Config], int]
     scalar: Callable[[Config, Sequence[int]], list[int]]
+    array: Callable[[Config, np.ndarray], np.ndarray]
     floats: Callable[[Config, np.ndarray], np.ndarray]
 
     def sizes(self, config: Config) -> dict[str, int]:
@@ -305,18 +348,21 @@ ENCODER_FORMS: dict[str, Encoder] = {
         (),
         lambda config: 2,
         lambda config, position: ramps(position),
+        lambda config, positions: ramps_array(positions),
         lambda config, positions: _float_ramps(positions),
     ),
     "boxes": Encoder(
         ("boxes",),
         lambda config: config.boxes,
         lambda config, position: boxes(position, config.boxes),
+        lambda config, positions: tiles_array(positions, 1, config.boxes),
         lambda config, positions: _float_tiles(positions, 1, config.boxes),
     ),
     "tiles": Encoder(
         ("tilings", "tiles"),
         lambda config: config.tilings * config.tiles,
         lambda config, position: tiles(position, config.tilings, config.tiles),
+        lambda config, positions: tiles_array(positions, config.tilings, config.tiles),
         lambda config, positions: _float_tiles(positions, config.tilings, config.tiles),
     ),
 }
