@@ -150,13 +150,17 @@ def test_the_fast_engine_equals_the_mirror_on_random_configurations():
         assert_same(b, m)
 
 
+PART = 16384  # the census in four parts, one a test, so the workers spread them
+
+
 @pytest.mark.slow
-def test_the_fast_engine_equals_the_mirror_for_the_whole_census():
-    """All 65,536 RND states through Appendix A's session, as the census
-    runs it: full state every 250 learning steps, every position of every
-    frozen run, and the census's own arrays (run_session)."""
+@pytest.mark.parametrize("lo", range(0, 1 << 16, PART))
+def test_the_fast_engine_equals_the_mirror_for_the_whole_census(lo):
+    """All 65,536 RND states through Appendix A's session, a quarter a test, as
+    the census runs it: full state every 250 learning steps, every position of
+    every frozen run, and the census's own arrays (run_session)."""
     s = APPENDIX_A
-    rnds = np.arange(1 << 16)
+    rnds = np.arange(lo, lo + PART)
     b = Batch(rnds, s.start, c=s.c, std=s.std, r=s.r)
     b.init()
     marks = list(range(250, s.learn_steps[-1] + 1, 250))
@@ -173,25 +177,23 @@ def test_the_fast_engine_equals_the_mirror_for_the_whole_census():
         paths.append(b.steps(s.frozen_steps, every=1, record=("position",))["position"])
     census = run_session(rnds, s)
 
-    part = 16384  # the mirror runs in parts, to stay in cache
-    for lo in range(0, len(rnds), part):
-        rows = slice(lo, lo + part)
-        m = mirror.Machines(rnds[rows], s.start, (0, 0, 0), s.c, s.std, 1, s.r)
-        mirror.init(m)
-        done = 0
-        for mark, fast in zip(marks, states):
-            mirror.steps(m, mark - done)
-            done = mark
-            assert_same(fast, m, rows)
-            if mark in s.learn_steps:
-                k = s.learn_steps.index(mark)
-                assert (census["position"][k, rows] == m.pos.T).all()
-        assert (census["weights"][rows] == np.moveaxis(m.w, 2, 0)).all()
-        m.c[:] = m.std[:] = 0
-        for f, start in enumerate(s.frozen_starts):
-            mirror.move_to(m, start)
-            for t in range(s.frozen_steps):
-                mirror.steps(m, 1)
-                assert (paths[f][t, rows] == m.pos.T).all(), (start, t)
-            assert (census["frozen_end"][f, rows] == m.pos.T).all()
-        assert_same(b, m, rows)
+    rows = slice(0, PART)
+    m = mirror.Machines(rnds, s.start, (0, 0, 0), s.c, s.std, 1, s.r)
+    mirror.init(m)
+    done = 0
+    for mark, fast in zip(marks, states):
+        mirror.steps(m, mark - done)
+        done = mark
+        assert_same(fast, m, rows)
+        if mark in s.learn_steps:
+            k = s.learn_steps.index(mark)
+            assert (census["position"][k] == m.pos.T).all()
+    assert (census["weights"] == np.moveaxis(m.w, 2, 0)).all()
+    m.c[:] = m.std[:] = 0
+    for f, start in enumerate(s.frozen_starts):
+        mirror.move_to(m, start)
+        for t in range(s.frozen_steps):
+            mirror.steps(m, 1)
+            assert (paths[f][t] == m.pos.T).all(), (start, t)
+        assert (census["frozen_end"][f] == m.pos.T).all()
+    assert_same(b, m, rows)

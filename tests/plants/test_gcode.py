@@ -448,7 +448,7 @@ def test_marlin_garbage_for_a_position_is_a_fault_that_stops():
         arm = connect("gcode:" + sim.url, quiet=0.02, mm=0.5, box=BOX, timeout=1)
         sim.faults["M114"] = "X:?? Y:?? garbage\nok"
         with pytest.raises(
-            PlantError, match="unreadable position report 'X:\?\? Y:\?\? garbage'; sent M410 quick stop"
+            PlantError, match=r"unreadable position report 'X:\?\? Y:\?\? garbage'; sent M410 quick stop"
         ):
             arm.sense()
         assert _eventually(lambda: sim.quick_stops == 1)
