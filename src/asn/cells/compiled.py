@@ -22,23 +22,40 @@ unit. Two environment variables steer it, read at each call:
 ``"c/baseline"`` or ``"numpy"``. :func:`step` takes a lane (an object whose
 arrays are those of :class:`asn.batch.lane1982.Lane1982`: cells as
 contiguous int16 rows with the machines last, RND as int64) and runs it;
-core/ and batch/ can both call it, it imports neither.
+core/ and batch/ can both call it, it imports neither. :func:`step_one` runs
+one machine held as plain arrays of cells (:data:`ONE_ROWS`), for the scalar
+machine's silent steps, without a lane's arrays to build.
 """
 
 from __future__ import annotations
 
 import importlib
 import os
+from array import array
 from types import ModuleType
 
 import numpy as np
 
-__all__ = ["available", "engine", "isa", "load", "step"]
+__all__ = [
+    "ONE_CELLS",
+    "ONE_ROWS",
+    "available",
+    "engine",
+    "isa",
+    "load",
+    "step",
+    "step_one",
+]
 
 _MODULE: ModuleType | None = None
 _TRIED = False
 _CELLS = ("pos", "goal", "w", "x", "s", "sgn", "p", "pold", "r", "c", "std", "stepsize")
 _ROWS = {"pos": 3, "goal": 3, "w": 18, "x": 6, "s": 3, "sgn": 3}
+ONE_ROWS = tuple((name, _ROWS.get(name, 1)) for name in _CELLS)
+""":func:`step_one`'s cells in order, (name, rows): POS 3, GOAL 3, W 18 (row by row),
+X 6, S 3, the signs of Y 3, P, POLD, R, C, STD, STEPSIZE (42 in all)."""
+_ONE_OFFSETS = [sum(rows for _, rows in ONE_ROWS[:i]) for i in range(len(ONE_ROWS))]
+ONE_CELLS = sum(rows for _, rows in ONE_ROWS)
 _RECORDED = {"position": np.int16, "payoff": np.int16, "reinforcement": np.int16}
 
 
@@ -138,3 +155,23 @@ def step(lane, n: int, every: int = 0, out: dict | None = None, lo: int = 0) -> 
     addresses.append(_address(lane.rnd, np.int64, (k,)))
     total, recorded = _records(out, every, n, lo, k)
     module.run(name, k, n, every, lo, total, *addresses, *recorded)
+
+
+def step_one(cells: array, rnd: array, n: int) -> None:
+    """n passes of STEPS' body over one machine, in place, compiled.
+
+    `cells` is an ``array("h")`` of :data:`ONE_CELLS` cells laid out as
+    :data:`ONE_ROWS`, `rnd` an ``array("q")`` of one RND state. Raises
+    RuntimeError where the extension is not there (see :func:`load`).
+    """
+    module = load()
+    name = isa()
+    if module is None or name is None:
+        raise RuntimeError("the compiled step is not built here (or ASN_ENGINE=numpy)")
+    if cells.typecode != "h" or len(cells) != ONE_CELLS:
+        raise ValueError(f"expected an array('h') of {ONE_CELLS} cells")
+    if rnd.typecode != "q" or len(rnd) != 1:
+        raise ValueError("expected an array('q') of one RND state")
+    base = cells.buffer_info()[0]
+    addresses = [base + 2 * offset for offset in _ONE_OFFSETS]
+    module.run(name, 1, n, 0, 0, 0, *addresses, rnd.buffer_info()[0], 0, 0, 0, 0)

@@ -20,14 +20,25 @@ What makes it fast, each exact:
   per input, not once per weight;
 - sums and squares are wrapped once: `+` and `*` modulo 2**16 commute with
   the wrapping of their operands.
+
+A silent run (no `write`) goes to the compiled step instead where it is
+built (:func:`asn.cells.compiled.step_one`, the batch's C step at one
+machine): :func:`run` packs the state into 42 cells, steps them in C a
+chunk of :data:`CHUNK` steps a call, and unpacks them. The callbacks are
+asked for a chunk's steps before the chunk runs, in the same order and with
+the same arguments, so what they see and the state after are the same.
+Without the extension, with ``ASN_ENGINE=numpy`` (or an ``ASN_ISA`` not
+available), or with a value outside a cell, the Python loop runs.
 """
 
 from __future__ import annotations
 
+from array import array
 from collections.abc import Callable
 from functools import lru_cache
 from typing import NamedTuple
 
+from asn.cells import compiled
 from asn.cells.scalar import star_slash_signed, star_slash_sum
 from asn.cells.tables import dist_table, gauss_by_state, ramp_tables
 from asn.core import printing
@@ -36,6 +47,7 @@ from asn.core.plant import CartesianManipulator
 
 _LISTING_EXPONENTS = Exponents()
 _MASK = 0xFFFF
+CHUNK = 4096  # steps a call of the compiled step, when callbacks are asked between
 
 
 class State(NamedTuple):
@@ -111,6 +123,10 @@ def run(
     many silently from `start` when an exception propagates.
     """
     done = [0] if done is None else done
+    if write is None and total > 0 and _compiled_here():
+        cells = _packed(start)
+        if cells is not None:
+            return _compiled_run(start, cells, total, should_stop, progress, done)
     dist_after = _dist_after()
     gauss = _gauss(start.std)
     xneg, xpos = _ramps()
@@ -175,6 +191,92 @@ def run(
         s=list(s),
         y=list(y),
         position=(px, py, pz),
+    )
+
+
+def _compiled_here() -> bool:
+    """Whether the compiled step runs here (an ``ASN_ISA`` this CPU lacks: the Python loop)."""
+    try:
+        return compiled.engine() != "numpy"
+    except ValueError:
+        return False
+
+
+def _packed(start: State) -> array | None:
+    """What the compiled step reads of `start`, as :data:`asn.cells.compiled.ONE_ROWS`'
+    cells (X, S, Y, P and R it only writes: zeros), or None where a value is not a
+    cell (RND not 0..65535, NSTEPS not a signed cell), for the Python loop."""
+    if not (0 <= start.rnd <= _MASK and -0x8000 <= start.nsteps <= 0x7FFF):
+        return None
+    try:
+        return array(
+            "h",
+            [*start.position, *start.goal, *start.w[0], *start.w[1], *start.w[2]]
+            + [0] * 13
+            + [start.pold, 0, start.c, start.std, start.stepsize],
+        )
+    except (OverflowError, TypeError):
+        return None
+
+
+def _compiled_run(
+    start: State,
+    cells: array,
+    total: int,
+    should_stop: Callable[[], bool] | None,
+    progress: Callable[[int, int], None] | None,
+    done: list[int],
+) -> State:
+    """:func:`run` without `write`, compiled: a chunk's callbacks, then its steps."""
+    rnd = array("q", [start.rnd])
+    asked = should_stop is not None or progress is not None
+    while done[0] < total:
+        chunk = min(CHUNK, total - done[0]) if asked else total
+        count, raised = _ask(done[0], chunk, total, should_stop, progress)
+        if count:
+            compiled.step_one(cells, rnd, count)
+            done[0] += count
+        if raised is not None:
+            raise raised
+        if count < chunk:
+            break
+    return _unpacked(start, cells, rnd[0], done[0])
+
+
+def _ask(
+    first: int,
+    chunk: int,
+    total: int,
+    should_stop: Callable[[], bool] | None,
+    progress: Callable[[int, int], None] | None,
+) -> tuple[int, BaseException | None]:
+    """The callbacks for steps first+1..first+chunk, as the Python loop asks them:
+    how many of the steps run, and what `progress` raised after the last (or None)."""
+    for step in range(first, first + chunk):
+        if step and should_stop is not None and should_stop():
+            return step - first, None
+        if progress is not None:
+            try:
+                progress(step + 1, total)
+            except BaseException as error:  # the step it was told of stands
+                return step + 1 - first, error
+    return chunk, None
+
+
+def _unpacked(start: State, cells: array, rnd: int, count: int) -> State:
+    """`start` after `count` compiled steps, from the stepped cells."""
+    v = cells.tolist()
+    return start._replace(
+        rnd=rnd,
+        p=v[36],
+        pold=v[37],
+        r=v[38],
+        nsteps=((start.nsteps + count + 0x8000) & _MASK) - 0x8000,
+        w=[v[6:12], v[12:18], v[18:24]],
+        x=v[24:30],
+        s=v[30:33],
+        y=[sign * 100 for sign in v[33:36]],
+        position=tuple(v[0:3]),
     )
 
 
