@@ -1,20 +1,31 @@
 """Microseconds per step of the scalar engine on the silent 2,500-step session.
 
-Three engines run Appendix A's session (2,000 learning steps, then five
-frozen runs of 100), interleaved in one process, best of --repeat each:
+Four engines run Appendix A's session (2,000 learning steps, then five
+frozen runs of 100):
 
-- plain:   a plain reading of blocks 300-318 in Python, one function per
-           word, written below (the yardstick);
-- general: asn.Machine word by word (asn.core.fastpath switched off);
-- fast:    asn.Machine.steps as shipped (the fused step of asn.core.fastpath).
+- plain:    a plain reading of blocks 300-318 in Python, one function per
+            word, written below (the yardstick);
+- general:  asn.Machine word by word (asn.core.fastpath switched off);
+- fused:    asn.Machine.steps on the fused Python loop of asn.core.fastpath
+            (ASN_ENGINE=numpy: the compiled step not used);
+- compiled: asn.Machine.steps as shipped: the silent steps in the compiled
+            1982 step (asn.cells.compiled.step_one), where it is built.
 
-Each run must end at Appendix A's (0, 3, -3). Run:
-    PYTHONPATH=src python3 benchmarks/bench_scalar.py [--repeat N]
+Each round runs every engine in a fresh process, in turn (the order turned
+a round), each process timing the best of --repeat sessions after one
+untimed; the ratios to plain are taken within a round, and min / median /
+max over --rounds are printed. Each run must end at Appendix A's (0, 3, -3).
+Run:
+    PYTHONPATH=src python3 benchmarks/bench_scalar.py [--rounds N] [--repeat N]
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import statistics
+import subprocess
+import sys
 import time
 
 from asn import Machine
@@ -208,27 +219,74 @@ def general_session() -> tuple:
         fastpath.applies = applies
 
 
-ENGINES = {"plain": plain_session, "general": general_session, "fast": machine_session}
+ENGINES = {
+    "plain": plain_session,
+    "general": general_session,
+    "fused": machine_session,
+    "compiled": machine_session,
+}
+ENVIRONMENT = {"fused": {"ASN_ENGINE": "numpy"}, "compiled": {}}
+
+
+def time_engine(name: str, repeat: int) -> float:
+    """The best of `repeat` sessions of one engine, after one untimed, in seconds."""
+    if name == "compiled":
+        from asn.cells import compiled
+
+        assert compiled.engine() != "numpy", "the compiled step is not built here"
+    session = ENGINES[name]
+    assert session() == FINAL_POSITION, name  # tables built, imports done: untimed
+    best = float("inf")
+    for _ in range(repeat):
+        start = time.perf_counter()
+        final = session()
+        best = min(best, time.perf_counter() - start)
+        assert final == FINAL_POSITION, (name, final)
+    return best
+
+
+def fresh(name: str, repeat: int) -> float:
+    """:func:`time_engine` in a fresh process."""
+    env = {k: v for k, v in os.environ.items() if k != "ASN_ENGINE"}
+    env.update(ENVIRONMENT.get(name, {}))
+    done = subprocess.run(
+        [sys.executable, __file__, "--engine", name, "--repeat", str(repeat)],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return float(done.stdout.split()[-1])
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--engine", choices=ENGINES, help=argparse.SUPPRESS)
     args = parser.parse_args()
-    machine_session()  # build fastpath's tables once, untimed
-    best = {name: float("inf") for name in ENGINES}
-    for _ in range(args.repeat):
-        for name, session in ENGINES.items():
-            start = time.perf_counter()
-            final = session()
-            best[name] = min(best[name], time.perf_counter() - start)
-            assert final == FINAL_POSITION, (name, final)
-    plain = best["plain"]
-    print(f"silent 2,500-step session, best of {args.repeat}, interleaved:")
-    for name, seconds in best.items():
+    if args.engine:  # a child: one engine, one number
+        print(time_engine(args.engine, args.repeat))
+        return
+    names = list(ENGINES)
+    seconds: dict[str, list[float]] = {name: [] for name in names}
+    ratios: dict[str, list[float]] = {name: [] for name in names}
+    for round_ in range(args.rounds):
+        order = names if round_ % 2 == 0 else names[::-1]
+        this = {name: fresh(name, args.repeat) for name in order}
+        for name in names:
+            seconds[name].append(this[name])
+            ratios[name].append(this["plain"] / this[name])
+    print(
+        f"silent 2,500-step session: {args.rounds} rounds of fresh processes in turn, "
+        f"best of {args.repeat} a process; min / median / max"
+    )
+    for name in names:
+        us = [t / STEPS * 1e6 for t in seconds[name]]
+        x = ratios[name]
         print(
-            f"  {name:8s} {seconds / STEPS * 1e6:6.1f} us/step  "
-            f"{STEPS / seconds:9,.0f} steps/s  {plain / seconds:5.2f}x plain"
+            f"  {name:9s} {min(us):7.2f} {statistics.median(us):7.2f} {max(us):7.2f} us/step"
+            f"   {min(x):7.2f} {statistics.median(x):7.2f} {max(x):7.2f} x plain"
         )
 
 
