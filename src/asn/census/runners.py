@@ -9,12 +9,23 @@ by default, or whatever executor the caller made (a Dask cluster's
 job). Chunks are merged in order (:mod:`asn.census.merge`), so the result
 is the same whichever executor ran it. :func:`states` is what every runner
 takes as its states: all, a count spread over 0..65535, or the states named.
+
+A local pool's workers start warm: :func:`execute` runs the job's warm-up
+(for the sessions, :func:`warm_task`: the first task on one of its states,
+which makes the batch's float-shortcut checks and GAUSS tables) here once,
+then forks the workers, which inherit it and the imports
+(:func:`pool_context`); where forking is not safe they start by the
+platform's default and each runs the warm-up once, at its start.
 """
 
 from __future__ import annotations
 
 import contextlib
+import functools
+import multiprocessing
 import os
+import sys
+import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -22,10 +33,10 @@ from typing import Any
 
 import numpy as np
 
-from asn.cells import N_STATES
+from asn.cells import N_STATES, compiled
 from asn.census.merge import merge
 from asn.census.phases import run_session
-from asn.census.session import APPENDIX_A, Session
+from asn.census.session import APPENDIX_A, TAIL, Session
 from asn.census.states import spread_states
 
 DEFAULT_CHUNK = 4096  # RND states per task
@@ -160,7 +171,43 @@ def _run_tasks(
 ) -> list[dict]:
     """Run the sessions' tasks; results in the order of the tasks."""
     costs = [len(task.rnds) * task.steps for task in tasks]
-    return execute(run_task, tasks, costs, executor, workers, progress, here=_run_task_telling)
+    warm = None if not tasks or _all_compiled(tasks) else functools.partial(warm_task, tasks[0])
+    return execute(
+        run_task, tasks, costs, executor, workers, progress, here=_run_task_telling, warm=warm
+    )
+
+
+def warm_task(task: Task) -> None:
+    """The task on its first state, the result dropped, so that what a process makes
+    once before its first numpy chunk (the float32 shortcuts of SENSE and CELLNC
+    checked, the GAUSS tables of the STDs) is made; a session shortened to a
+    step of learning and one frozen run (:func:`short_session`)."""
+    params = dict(task.params)
+    if task.function is run_session:
+        params["session"] = short_session(params["session"])
+    task.function(task.rnds[:1], **params)
+
+
+def short_session(session: Session) -> Session:
+    """The session cut to one learning step and one shortest frozen run: the same
+    C, STD and configuration, so the same tables, at little cost."""
+    return session.replace(
+        learn_steps=(1,),
+        frozen_starts=session.frozen_starts[:1],
+        frozen_steps=TAIL,
+        curve_every=0,
+    )
+
+
+def _all_compiled(tasks: Sequence[Task]) -> bool:
+    """Whether every task is a 1982 session the compiled step runs (no numpy chunk,
+    so nothing to warm)."""
+    if compiled.engine() == "numpy":
+        return False
+    return all(
+        task.function is run_session and dict(task.params)["session"].config.is_1982
+        for task in tasks
+    )
 
 
 def run_task(task: Task) -> dict:
@@ -181,6 +228,7 @@ def execute(
     progress: ProgressFunction | None = None,
     *,
     here: Callable[[Any, Callable[[int], None]], dict] | None = None,
+    warm: Callable[[], None] | None = None,
 ) -> list[dict]:
     """`function(task)` for each task, results in the order of `tasks`.
 
@@ -188,6 +236,9 @@ def execute(
     (default: every core), or in this process with one worker or one task,
     through `here(task, tell)` where given (it tells its own progress).
     `progress(done, total)` counts the tasks' `costs` as they end.
+    `warm()`, where given, readies a process for the tasks: on a local
+    pool it runs here before the workers fork (or in each worker as it
+    starts, where they do not fork, see :func:`pool_context`).
     """
     total, done = sum(costs), 0
 
@@ -204,7 +255,7 @@ def execute(
         ]
     if executor is not None:
         return _on(executor, function, tasks, costs, tell)
-    pool = ProcessPoolExecutor(max_workers=min(workers, len(tasks)))
+    pool = _pool(min(workers, len(tasks)), warm)
     try:
         return _on(pool, function, tasks, costs, tell)
     except KeyboardInterrupt:  # Ctrl-C: the tasks running are dropped, not waited for
@@ -212,6 +263,26 @@ def execute(
         raise
     finally:
         pool.shutdown(cancel_futures=True)
+
+
+def pool_context():
+    """The local pool's start method: fork, where the platform has it and it is safe
+    (not macOS, one thread in this process), so the workers inherit the imports and
+    what the warm-up made; else None, the platform's default."""
+    safe = sys.platform != "darwin" and threading.active_count() == 1
+    if safe and "fork" in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("fork")
+    return None
+
+
+def _pool(workers: int, warm: Callable[[], None] | None) -> ProcessPoolExecutor:
+    """A local pool of `workers` processes started warm (see :func:`pool_context`)."""
+    context = pool_context()
+    if context is None:
+        return ProcessPoolExecutor(max_workers=workers, initializer=warm)
+    if warm is not None:
+        warm()
+    return ProcessPoolExecutor(max_workers=workers, mp_context=context)
 
 
 def _terminate(pool: ProcessPoolExecutor) -> None:
