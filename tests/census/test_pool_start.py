@@ -121,3 +121,27 @@ def test_the_census_is_the_same_on_one_worker_and_two(engine, monkeypatch):
     assert one.keys() == two.keys()
     for name in one:
         assert np.array_equal(one[name], two[name]), name
+
+
+@pytest.mark.parametrize("engine", ["", "numpy"])
+def test_the_census_warms_with_its_first_task_where_a_chunk_is_numpy(engine, monkeypatch):
+    from asn.cells import compiled as compiled_step
+
+    if not engine and compiled_step.load() is None:
+        pytest.skip("the compiled step is not built here")
+    monkeypatch.setenv("ASN_ENGINE", engine)
+    seen = {}
+
+    def execute(function, tasks, costs, executor, workers, progress, *, here, warm):
+        seen["warm"] = warm
+        return [{"rnd": task.rnds} for task in tasks]
+
+    monkeypatch.setattr(runners, "execute", execute)
+    monkeypatch.setattr(runners, "merge", lambda results: results)
+    runners.census([7, 8, 9], chunk=2)
+    if not engine:
+        assert seen["warm"] is None  # the compiled 1982 step: nothing to warm
+        return
+    assert seen["warm"].func is runners.warm_task
+    (task,) = seen["warm"].args
+    assert task.rnds.tolist() == [7, 8]
