@@ -327,3 +327,18 @@ def test_step_one_without_the_build_says_so(monkeypatch):
     monkeypatch.setenv("ASN_ENGINE", "numpy")
     with pytest.raises(RuntimeError, match="not built"):
         compiled.step_one(array("h", [0] * compiled.ONE_CELLS), array("q", [1]), 1)
+
+
+@needs_build
+@pytest.mark.parametrize("which", ["should_stop", "progress"])
+def test_one_callback_alone_is_asked_a_chunk_at_a_time(which, calls):
+    start, told = _start(), []
+    callbacks = {
+        "should_stop": lambda: told.append("asked") or False,
+        "progress": lambda step, of: told.append(step),
+    }
+    total = 2 * fastpath.CHUNK + 3
+    state = fastpath.run(start, total, None, **{which: callbacks[which]})
+    assert calls == [fastpath.CHUNK, fastpath.CHUNK, 3]
+    assert len(told) == (total - 1 if which == "should_stop" else total)
+    assert state == _python_run(start, total)
