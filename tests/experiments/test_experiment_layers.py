@@ -438,3 +438,68 @@ def test_the_rows_are_each_network_on_every_state(monkeypatch):
         assert row["reached_by_episode"] == alone["reached"].mean(axis=1).tolist()
     distances = [row["distance"]["median"] for row in document["rows"]]
     assert len(set(distances)) > 1  # the networks differ, so a mixed row would show
+
+
+# -- the control's fast form against its reference ---------------------------------------
+# FastQControl is QControl in plain Python numbers: every figure the same to the bit.
+
+
+def _same(a: dict, b: dict) -> bool:
+    return a.keys() == b.keys() and all(
+        np.array_equal(a[k], b[k]) and a[k].dtype == b[k].dtype for k in a
+    )
+
+
+@pytest.mark.parametrize(
+    "rnds, episodes, episode_steps, obstacle, starts",
+    [
+        ([45974, 0], 40, 500, None, None),  # the task's own
+        ([1], 100, 200, ((7, 9), (-6, 6), (-6, 6)), ((14, 0, 0),)),  # it gets round
+        ([3], 30, 200, None, ((96, 99, -97), (-103, 0, 5))),  # out of the workspace: -100
+        ([5], 60, 30, ((-50, 50), (-50, 50), (-50, 50)), ((10, 0, 0), (4, 5, -5))),  # inside
+        ([12345], 3, 3000, None, ((-300, 250, 0),)),  # past the boxes' edges
+    ],
+)
+def test_the_fast_control_is_its_reference(
+    rnds, episodes, episode_steps, obstacle, starts, monkeypatch
+):
+    if obstacle is not None:
+        monkeypatch.setattr(layers, "OBSTACLE", obstacle)
+    if starts is not None:
+        monkeypatch.setattr(layers, "STARTS", starts)
+    fast = layers.run_control(rnds, episodes, episode_steps)
+    reference = layers.run_control(rnds, episodes, episode_steps, reference=True)
+    assert _same(fast, reference)
+    assert fast["steps"].any() == (obstacle is not None and obstacle[0] == (7, 9))
+
+
+def test_the_fast_control_reads_the_same_boxes():
+    for p in range(-400, 400):
+        for other in (-106, -105, 0, 4, 5, 114, 115):
+            assert layers._box3(p, other, -p) == layers.q_box((p, other, -p))
+        box, low, high = layers._span(p)
+        assert low <= p <= high and box == layers.q_box((-200, -200, p))
+        assert (low == -math.inf) == (box == 0) and (high == math.inf) == (box == layers._SIDE - 1)
+
+
+def test_the_fast_control_walks_and_is_paid_as_the_reference():
+    """One episode from each of a table of places, learning and greedy."""
+    for start in [(26, 0, 0), (26, 40, 0), (3, 3, 3), (101, 0, 0), (0, -101, 99), (20, 0, 0)]:
+        for learn in (True, False):
+            fast, slow = layers.FastQControl(9), layers.QControl(9)
+            fast.position = slow.position = start
+            assert fast.episode(80, learn) == slow.episode(80, learn)
+            assert fast.position == slow.position
+            assert np.array_equal(np.array(fast.q), slow.q)
+
+
+def test_the_controls_episodes_are_its_own(monkeypatch):
+    monkeypatch.setattr(layers, "FROZEN_STEPS", 5)
+    document = layers.run(1, episodes=1, episode_steps=5, control_episodes=3, workers=1)
+    assert document["control"]["episodes"] == 3
+    assert len(document["control"]["reached_by_episode"]) == 3
+    assert len(document["rows"][0]["reached_by_episode"]) == 1
+    with pytest.raises(ValueError, match="control_episodes must be positive"):
+        layers.run(1, control_episodes=0)
+    assert layers.EXPERIMENT.quick["control_episodes"] == layers.QUICK_CONTROL_EPISODES
+    assert layers.QUICK_CONTROL_EPISODES < layers.CONTROL_EPISODES

@@ -61,6 +61,7 @@ network", Biol. Cybern. 43) is not built; only its abstract was found.
 from __future__ import annotations
 
 import functools
+import math
 from typing import Any
 
 import numpy as np
@@ -216,7 +217,9 @@ episodes; with these 27 it first did at episode 637)."""
 CONTROL_EPISODES = 2000
 CONTROL_RUNS = 2
 """The control's budget: 200 times the ASN's 10,000 steps, on the first
-CONTROL_RUNS states (one run takes minutes in Python)."""
+CONTROL_RUNS states (one run takes seconds in Python)."""
+QUICK_CONTROL_EPISODES = 200
+"""The control's episodes under `asn report --quick`."""
 _SIDE = 2 * (100 + Q_BOX // 2) // Q_BOX + 1
 
 
@@ -289,12 +292,122 @@ def _distance(position) -> float:
     return float(np.sqrt(sum((p - g) ** 2 for p, g in zip(position, GOAL, strict=True))))
 
 
-def run_control(rnds, episodes: int = EPISODES, episode_steps: int = EPISODE_STEPS) -> dict:
-    """The control on the task, one run per RND state (its seed); as :func:`run_network`."""
+class FastQControl:
+    """:class:`QControl` in plain Python numbers: the same table, generator
+    calls in the same order and the same float operations, so every run is
+    the same to the bit; the wall, R, the box and the distance written out
+    for the task's three joints (:func:`block`, :func:`detour_payoff`,
+    :func:`q_box`), the table a list of rows."""
+
+    def __init__(self, seed: int):
+        self.q = [[0.0] * len(MOVES) for _ in range(_SIDE**3)]
+        self.rng = np.random.default_rng(seed)
+        self.position: tuple = STARTS[0]
+
+    def choose(self, state: int, epsilon: float) -> int:
+        """Epsilon-greedy, ties at random (as :meth:`QControl.choose`)."""
+        if epsilon and self.rng.random() < epsilon:
+            return int(self.rng.integers(len(MOVES)))
+        values = self.q[state]
+        top = max(values)
+        if values.count(top) == 1:
+            return values.index(top)
+        best = [i for i, v in enumerate(values) if v == top]
+        return best[int(self.rng.integers(len(best)))]
+
+    def episode(self, steps: int, learn: bool) -> tuple[bool, int, float]:
+        """As :meth:`QControl.episode`."""
+        (lx, hx), (ly, hy), (lz, hz) = OBSTACLE
+        gx, gy, gz = GOAL
+        x, y, z = self.position
+        q, choose, epsilon = self.q, self.choose, Q_EPSILON if learn else 0.0
+        near, side, goal = RADIUS * RADIUS, _SIDE, GOAL_RADIUS
+        t, first = 0, 0
+        while t < steps:
+            i, x0, x1 = _span(x)
+            j, y0, y1 = _span(y)
+            k, z0, z1 = _span(z)
+            state = (i * side + j) * side + k
+            action = choose(state, epsilon)
+            dx, dy, dz = MOVES[action]
+            ret, discount = 0.0, 1.0
+            stop = min(steps, t + Q_HOLD)
+            while t < stop and x0 <= x <= x1 and y0 <= y <= y1 and z0 <= z <= z1:
+                nx = x + dx
+                if lx <= nx <= hx and ly <= y <= hy and lz <= z <= hz:
+                    nx = x
+                ny = y + dy
+                if lx <= nx <= hx and ly <= ny <= hy and lz <= z <= hz:
+                    ny = y
+                nz = z + dz
+                if lx <= nx <= hx and ly <= ny <= hy and lz <= nz <= hz:
+                    nz = z
+                x, y, z = nx, ny, nz
+                if -goal <= x - gx <= goal and -goal <= y - gy <= goal and -goal <= z - gz <= goal:
+                    ret += discount * GOAL_PAYOFF
+                elif -100 <= x <= 100 and -100 <= y <= 100 and -100 <= z <= 100:
+                    ret += discount * -STEP_COST
+                else:
+                    ret += discount * FAILURE_PAYOFF
+                discount *= Q_GAMMA
+                t += 1
+                if not first and (x - gx) ** 2 + (y - gy) ** 2 + (z - gz) ** 2 <= near:
+                    first = t
+            if learn:
+                row = q[state]
+                target = ret + discount * max(q[_box3(x, y, z)])
+                row[action] += Q_ALPHA * (target - row[action])
+        self.position = (x, y, z)
+        return first > 0, first, math.sqrt((x - gx) ** 2 + (y - gy) ** 2 + (z - gz) ** 2)
+
+
+_EDGE = 100 + Q_BOX // 2
+"""Where the first box ends and the last begins, less a box: the boxes
+are clipped to the first and last beyond -_EDGE and _EDGE + Q_BOX."""
+
+
+def _clip(p: int) -> int:
+    """The index into :data:`_SPANS` of coordinate `p`."""
+    return min(max(p, -_EDGE - 1), _EDGE + Q_BOX) + _EDGE + 1
+
+
+def _spans() -> tuple[tuple[int, float, float], ...]:
+    """For each clipped coordinate, its box and the box's bounds (the end
+    boxes unbounded outside)."""
+    out = []
+    for p in range(-_EDGE - 1, _EDGE + Q_BOX + 1):
+        i = min(max((p + _EDGE) // Q_BOX, 0), _SIDE - 1)
+        low = -math.inf if i == 0 else i * Q_BOX - _EDGE
+        high = math.inf if i == _SIDE - 1 else i * Q_BOX - _EDGE + Q_BOX - 1
+        out.append((i, low, high))
+    return tuple(out)
+
+
+_SPANS = _spans()
+_INSIDE = dict(zip(range(-_EDGE - 1, _EDGE + Q_BOX + 1), _SPANS, strict=True))
+
+
+def _span(p: int) -> tuple[int, float, float]:
+    """Coordinate `p`'s box and the box's bounds."""
+    return _INSIDE.get(p) or _SPANS[_clip(p)]
+
+
+def _box3(x: int, y: int, z: int) -> int:
+    """:func:`q_box` of (x, y, z)."""
+    return (_span(x)[0] * _SIDE + _span(y)[0]) * _SIDE + _span(z)[0]
+
+
+def run_control(
+    rnds, episodes: int = EPISODES, episode_steps: int = EPISODE_STEPS, reference: bool = False
+) -> dict:
+    """The control on the task, one run per RND state (its seed); as
+    :func:`run_network`. `reference`: through :class:`QControl` (the same
+    figures, slower)."""
     rnds = np.asarray(rnds, dtype=np.int64).reshape(-1)
+    kind = QControl if reference else FastQControl
     reached, steps, end, frozen_reached, frozen_distance = [], [], [], [], []
     for rnd in rnds:
-        control = QControl(int(rnd))
+        control = kind(int(rnd))
         runs = []
         for e in range(episodes):
             control.position = STARTS[e % len(STARTS)]
@@ -372,15 +485,18 @@ def run(
     episode_steps: int = EPISODE_STEPS,
     arithmetic: str = "fixed",
     control: bool = True,
+    control_episodes: int | None = None,
     chunk: int | None = None,
     executor=None,
     workers: int | None = None,
     progress=None,
 ) -> dict:
     """The experiment over `count` states (all 65,536 if None) in each
-    arithmetic, with the control; a JSON-ready document."""
-    if episodes < 1 or episode_steps < 1:
-        raise ValueError("episodes and episode_steps must be positive")
+    arithmetic, with the control (`control_episodes` of its own, default
+    :data:`CONTROL_EPISODES`); a JSON-ready document."""
+    control_episodes = CONTROL_EPISODES if control_episodes is None else control_episodes
+    if episodes < 1 or episode_steps < 1 or control_episodes < 1:
+        raise ValueError("episodes, episode_steps and control_episodes must be positive")
     kinds = arithmetics(arithmetic)
     rnds = states(count)
     pieces = chunks(rnds, chunk)
@@ -394,8 +510,8 @@ def run(
     ]
     if control:
         runs = rnds[:CONTROL_RUNS]
-        spent = CONTROL_EPISODES * episode_steps + len(STARTS) * FROZEN_STEPS
-        control_schedule = (("episodes", CONTROL_EPISODES), ("episode_steps", episode_steps))
+        spent = control_episodes * episode_steps + len(STARTS) * FROZEN_STEPS
+        control_schedule = (("episodes", control_episodes), ("episode_steps", episode_steps))
         tasks += [
             Task(run_control, control_schedule, runs[k : k + 1], spent) for k in range(len(runs))
         ]
@@ -422,16 +538,16 @@ def run(
         "rows": rows,
     }
     if control:
-        document["control"] = _control_row(merge(results[len(names) * n :]))
+        document["control"] = _control_row(merge(results[len(names) * n :]), control_episodes)
     return document
 
 
-def _control_row(result: dict) -> dict:
+def _control_row(result: dict, episodes: int) -> dict:
     """The control's row, its budget, its states and the first episode it got round in."""
     got = result["reached"].any(axis=1)
     return {
         **_row(CONTROL, result, None),
-        "episodes": CONTROL_EPISODES,
+        "episodes": episodes,
         "runs": result["rnd"].tolist(),
         "first_episode": int(got.argmax()) + 1 if got.any() else 0,
     }
@@ -587,5 +703,5 @@ EXPERIMENT = Experiment(
     format_table,
     "layers_figures",
     defaults={"count": COUNT, "episodes": EPISODES, "episode_steps": EPISODE_STEPS},
-    quick={"count": 8, "episodes": 4},
+    quick={"count": 8, "episodes": 4, "control_episodes": QUICK_CONTROL_EPISODES},
 )

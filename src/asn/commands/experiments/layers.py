@@ -1,8 +1,9 @@
 """`asn experiment layers`: the obstacle task, one layer and two (:mod:`asn.experiments.layers`).
 
 Besides the options every experiment takes: `--episodes`, `--episode-steps`,
-`--arithmetic fixed|float|both` (default both), `--wide` and
-`--no-control` (leave out the Q-learning control, which runs in Python).
+`--arithmetic fixed|float|both` (default both), `--wide`,
+`--control-episodes` (the Q-learning control's own) and `--no-control`
+(leave out the control, which runs in Python).
 """
 
 from __future__ import annotations
@@ -36,12 +37,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"learning steps per episode, 1..100000 (default: {layers.EPISODE_STEPS})",
     )
     parser.add_argument(
+        "--control-episodes",
+        type=int_from(1, 100000),
+        default=None,
+        metavar="E",
+        help=(
+            f"the Q-learning control's episodes, 1..100000 (default: {layers.CONTROL_EPISODES:,})"
+        ),
+    )
+    parser.add_argument(
         "--no-control",
         dest="control",
         action="store_false",
         help=(
             f"leave out the Q-learning control ({layers.CONTROL_EPISODES:,} episodes "
-            f"on the first {layers.CONTROL_RUNS} states, in Python: minutes)"
+            f"on the first {layers.CONTROL_RUNS} states, in Python: seconds)"
         ),
     )
 
@@ -56,4 +66,5 @@ def run(args: argparse.Namespace) -> int:
         episodes=args.episodes,
         episode_steps=args.episode_steps,
         control=args.control,
+        control_episodes=args.control_episodes,
     )
