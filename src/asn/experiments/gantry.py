@@ -28,11 +28,13 @@ from __future__ import annotations
 import io
 import math
 from collections.abc import Callable, Sequence
+from concurrent.futures import Executor
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from asn.census import APPENDIX_A, TAIL, Session, period, spread_states
+from asn.census.runners import execute
 from asn.core.machine import APPENDIX_A_RND, Machine
 from asn.core.plant import CartesianManipulator, PlantError
 from asn.experiments import Experiment
@@ -129,6 +131,17 @@ def run_session(
     return run
 
 
+def _session_task(task: tuple[int, float | None, Session]) -> dict[str, Run]:
+    """One run of :func:`experiment` ({"run": Run}): RND state, settling time
+    (None: the crude arm), session."""
+    rnd, settle, session = task
+    if settle is None:
+        return {"run": run_session(rnd, CartesianManipulator(), session)}
+    from asn.plants.gantry import Gantry
+
+    return {"run": run_session(rnd, Gantry(settle=settle), session)}
+
+
 def _distance(position: Sequence[int]) -> float:
     """To the goal 0 0 0 that INIT sets."""
     return math.sqrt(sum(int(p) ** 2 for p in position))
@@ -197,14 +210,18 @@ def experiment(
     session: Session = APPENDIX_A,
     progress: Progress | None = None,
     keep: dict | None = None,
+    executor: Executor | None = None,
+    workers: int | None = 1,
 ) -> dict:
     """The session from each state of `rnds` on the crude arm and the gantry.
 
     Returns plain JSON: the sample, the crude arm's figures, and one entry
     per settling time (see the module's text). `keep`, if given, receives
-    the runs themselves: {"crude": [Run], settle: [Run]}.
+    the runs themselves: {"crude": [Run], settle: [Run]}. Each run a task
+    (:func:`asn.census.runners.execute`): on `executor` if given, else on
+    a process pool of `workers` (None: every core), here with one.
     """
-    from asn.plants.gantry import Gantry
+    from asn.plants.gantry import Gantry  # noqa: F401  (without MuJoCo, an ImportError now)
 
     rnds = [int(r) for r in rnds]
     settles = [float(s) for s in settles]
@@ -212,20 +229,14 @@ def experiment(
         raise ValueError("no RND states to run")
     if not settles or any(not s > 0 for s in settles):
         raise ValueError("settling times must be positive seconds")
-    total, done = len(rnds) * (1 + len(settles)), 0
-
-    def runs_on(make) -> list[Run]:
-        nonlocal done
-        runs = []
-        for rnd in rnds:
-            runs.append(run_session(rnd, make(), session))
-            done += 1
-            if progress is not None:
-                progress(done, total)
-        return runs
-
-    crude = runs_on(CartesianManipulator)
-    gantry: dict[float, list[Run]] = {s: runs_on(lambda s=s: Gantry(settle=s)) for s in settles}
+    plants: list[float | None] = [None, *settles]
+    tasks = [(rnd, settle, session) for settle in plants for rnd in rnds]
+    done = execute(_session_task, tasks, [1] * len(tasks), executor, workers, progress)
+    runs: list[Run] = [d["run"] for d in done]
+    crude = runs[: len(rnds)]
+    gantry: dict[float, list[Run]] = {
+        s: runs[(k + 1) * len(rnds) : (k + 2) * len(rnds)] for k, s in enumerate(settles)
+    }
     if keep is not None:
         keep["crude"] = crude
         keep.update(gantry)
@@ -352,11 +363,15 @@ def run_sized(
     settle: float | None = None,
     learn_steps: str | None = None,
     frozen_steps: int | None = None,
+    *,
+    executor: Executor | None = None,
+    workers: int | None = 1,
 ) -> dict:
     """The experiment at its command's sizes: `count` states of :func:`sample`,
     one settling time (every one of :data:`SETTLES` if None), the learning
     checkpoints as `--learn-steps` writes them ("100,200") and the frozen
-    runs' steps (Appendix A's where None)."""
+    runs' steps (Appendix A's where None); the runs on `executor` or
+    `workers` processes as :func:`experiment`'s."""
     session = APPENDIX_A
     if learn_steps is not None:
         steps = tuple(int(n) for n in str(learn_steps).split(","))
@@ -364,7 +379,7 @@ def run_sized(
     if frozen_steps is not None:
         session = session.replace(frozen_steps=frozen_steps)
     settles = list(SETTLES) if settle is None else [settle]
-    return experiment(sample(count), settles, session=session)
+    return experiment(sample(count), settles, session=session, executor=executor, workers=workers)
 
 
 def available() -> str:
