@@ -110,7 +110,17 @@ def test_the_report_has_a_section_per_record_in_its_order():
 
 @pytest.fixture(scope="module")
 def quick_report(tmp_path_factory):
-    """`asn report --quick` once, every record at its TINY sizes."""
+    """`asn report --quick` once, every record at its TINY sizes (side by side)."""
+    return _quick_report(tmp_path_factory)
+
+
+@pytest.fixture(scope="module")
+def in_order_report(tmp_path_factory):
+    """The same, each section after the other."""
+    return _quick_report(tmp_path_factory, "--in-order")
+
+
+def _quick_report(tmp_path_factory, *extra):
     pytest.importorskip("matplotlib")
     patch = pytest.MonkeyPatch()
     tiny = tuple(dataclasses.replace(e, quick=TINY[e.name]) for e in EXPERIMENTS)
@@ -125,7 +135,7 @@ def quick_report(tmp_path_factory):
 
     told, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(told), contextlib.redirect_stderr(err):
-        status = report.main(["--out", str(out), "--quick", "--no-progress"])
+        status = report.main(["--out", str(out), "--quick", "--no-progress", *extra])
     patch.undo()
     return status, out, told.getvalue(), err.getvalue(), (out / "report.md").read_text()
 
@@ -137,6 +147,39 @@ def test_the_quick_report_runs(quick_report):
     assert "- command: `asn report --out " in text and "- **quick run**" in text
     assert told.endswith(f"wrote {out / 'report.md'}\n")
     assert [line[3:].split(":")[0] for line in text.splitlines() if line.startswith("## ")] == NAMES
+
+
+def _timeless(text: str) -> list[str]:
+    """The page's lines, its times taken out."""
+    import re
+
+    lines = text.splitlines()
+    return [
+        "- total time"
+        if line.startswith("- total time: ")
+        else re.sub(r"^Time: .*? s\. ", "", line)
+        for line in lines
+    ]
+
+
+def test_side_by_side_and_in_order_the_page_is_the_same_but_for_its_times(
+    quick_report, in_order_report
+):
+    (status, out, told, err, text), (again, other, told_again, err_again, in_order) = (
+        quick_report,
+        in_order_report,
+    )
+    assert status == again == 0 and err == err_again == ""
+    assert _timeless(text.replace(str(out), "OUT")) == _timeless(
+        in_order.replace(str(other), "OUT")
+    )
+    assert told.replace(str(out), "OUT") == told_again.replace(str(other), "OUT")
+    assert "(the sections side by side, each timed on its own clock)" in text
+    assert "side by side" not in in_order
+    for record in EXPERIMENTS:
+        if not record.available():
+            name = f"{record.name}.json"
+            assert (out / name).read_text() == (other / name).read_text()
 
 
 @pytest.mark.parametrize("record", EXPERIMENTS, ids=NAMES)

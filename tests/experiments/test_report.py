@@ -2,7 +2,6 @@
 the command lines they carry (the command itself on a tiny configuration:
 tests/experiments/test_registry.py)."""
 
-
 import pytest
 
 from asn.commands import report as command
@@ -172,3 +171,58 @@ def test_durations_on_the_page(seconds, shown):
         [Outcome(a, {"n": 1}, "a: 1\n", seconds)], command_line="c", version="1", quick=False
     )
     assert f"- total time: {shown}\n" in text and f"Time: {shown}. Reproduce" in text
+
+
+# -- side by side ------------------------------------------------------------------------
+
+
+def _meeting(barrier, n):
+    """A section that ends only when the other one waiting on `barrier` has begun."""
+
+    def run():
+        barrier.wait()
+        return {"n": n}
+
+    return run
+
+
+def test_side_by_side_the_sections_run_at_once_and_come_back_in_their_order():
+    import threading
+
+    def sections(timeout):
+        barrier = threading.Barrier(2, timeout=timeout)
+        return [
+            _section("a", _meeting(barrier, 1)),
+            _section("b", lambda: {"n": 2}, skip="MuJoCo is not installed"),
+            _section("c", _boom),
+            _section("d", _meeting(barrier, 4)),
+        ]
+
+    told = []
+    outcomes = run_sections(sections(10), progress=lambda *t: told.append(t), side_by_side=True)
+    assert [(o.section.name, o.table, o.skipped, o.failed) for o in outcomes] == [
+        ("a", "a: 1\n", "", ""),
+        ("b", "", "MuJoCo is not installed", ""),
+        ("c", "", "", "ValueError: no such thing"),
+        ("d", "d: 4\n", "", ""),
+    ]
+    assert told == [(1, 4), (2, 4), (3, 4), (4, 4)]
+    in_turn = run_sections(sections(0.1))  # a waits for d, which has not begun: it fails
+    assert in_turn[0].failed.startswith("BrokenBarrierError")
+
+
+def test_side_by_side_an_unexpected_error_reaches_the_caller():
+    def broken():
+        raise TypeError("a bug")
+
+    with pytest.raises(TypeError, match="a bug"):
+        run_sections([_section("a", lambda: {"n": 1}), _section("b", broken)], side_by_side=True)
+
+
+def test_the_page_of_sections_side_by_side_gives_the_wall_time():
+    outcomes = [Outcome(_section("a", None), {"n": 1}, "a: 1\n", 75.0)]
+    text = page(outcomes, command_line="asn report --out r", version="9.9", quick=False, wall=50)
+    assert "- total time: 50.0 s (the sections side by side, each timed on its own clock)\n" in (
+        text
+    )
+    assert "Time: 1 min 15 s." in text

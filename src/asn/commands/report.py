@@ -1,4 +1,4 @@
-"""`asn report --out DIR [--quick] [--scheduler ADDR]`: every experiment, one page.
+"""`asn report --out DIR [--quick] [--scheduler ADDR] [--in-order]`: every experiment, one page.
 
 Over :mod:`asn.experiments.report`: each experiment of "Beyond 1982" (the
 records of :data:`asn.experiments.registry.EXPERIMENTS`) runs through its
@@ -7,18 +7,24 @@ small ones, said in the page), and DIR gets report.md, each experiment's
 JSON and its PNG figures (matplotlib permitting), every file written
 atomically and its path printed. The
 tables and figures are the ones `asn experiment NAME` prints and writes;
-this module only binds the sizes. A progress bar (experiments done) on a
+this module only binds the sizes. The sections run side by side, their
+tasks on one executor (a process pool of every core, or the cluster's),
+or with --in-order one after another, each on its own pool; the page is the
+same either way but for its times. A progress bar (experiments done) on a
 terminal, nothing elsewhere.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import inspect
 import json
 import shlex
 import sys
-from collections.abc import Sequence
+import time
+from collections.abc import Iterator, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor
 from pathlib import Path
 
 from asn.commands.experiments.common import figures_of
@@ -41,6 +47,11 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--scheduler", metavar="ADDRESS", help="run on a Dask distributed cluster (needs asn[dask])"
     )
+    p.add_argument(
+        "--in-order",
+        action="store_true",
+        help="one experiment after another, not side by side (the same page, slower)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar, even on a terminal")
     return p
 
@@ -50,9 +61,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         folder = _folder(args.out)
-        with executor_for(args.scheduler) as executor:
-            outcomes = _run(args, executor)
-        _write(folder, outcomes, args)
+        with executor_for(args.scheduler) as executor, _shared(executor, args) as shared:
+            start = time.monotonic()
+            outcomes = _run(args, shared)
+            wall = None if args.in_order else time.monotonic() - start
+        _write(folder, outcomes, args, wall)
     except JobError as error:
         sys.stderr.write(f"asn report: {error}\n")
         return error.status
@@ -65,20 +78,43 @@ def _folder(text: str) -> Path:
     return make_folder(text, f"--out {text}")
 
 
+@contextlib.contextmanager
+def _shared(executor: Executor | None, args: argparse.Namespace) -> Iterator[Executor | None]:
+    """The executor the sections' tasks share: the cluster's, or side by side
+    without one a process pool of every core (in order: none, each
+    experiment makes its own)."""
+    if executor is not None or args.in_order:
+        yield executor
+        return
+    from asn.census.runners import _terminate, worker_count
+
+    pool = ProcessPoolExecutor(max_workers=worker_count(None))
+    try:
+        pool.submit(int).result()  # the workers start now, before the sections' threads
+        yield pool
+    except KeyboardInterrupt:  # Ctrl-C: the tasks running are dropped, not waited for
+        _terminate(pool)
+        raise
+    finally:
+        pool.shutdown(cancel_futures=True)
+
+
 def _run(args: argparse.Namespace, executor) -> list[Outcome]:
     sections = build_sections(args.quick, executor)
     bar = Progress("report, experiments")
     if args.no_progress:
         bar.enabled = False
     with bar:
-        outcomes = run_sections(sections, progress=bar)
+        outcomes = run_sections(sections, progress=bar, side_by_side=not args.in_order)
     for outcome in outcomes:
         if outcome.failed:
             sys.stderr.write(f"asn report: {outcome.section.name}: {outcome.failed}\n")
     return outcomes
 
 
-def _write(folder: Path, outcomes: list[Outcome], args: argparse.Namespace) -> None:
+def _write(
+    folder: Path, outcomes: list[Outcome], args: argparse.Namespace, wall: float | None = None
+) -> None:
     note = _figures(folder, outcomes)
     for outcome in outcomes:
         if outcome.document is not None:
@@ -89,6 +125,7 @@ def _write(folder: Path, outcomes: list[Outcome], args: argparse.Namespace) -> N
         version=_version(),
         quick=args.quick,
         note=note,
+        wall=wall,
     )
     _save(folder / "report.md", text)
 

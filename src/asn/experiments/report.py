@@ -3,9 +3,11 @@
 Not a word of the listing. Each experiment of "Beyond 1982" is a
 :class:`Section`: its library call with the sizes bound, the function that
 prints its table, the command line that reproduces it alone, and the files
-its figures go to. :func:`run_sections` runs them in turn, timing each (an
-experiment that cannot run here, the gantry without MuJoCo say, is a
-section that says why); :func:`page` writes the one self-contained Markdown
+its figures go to. :func:`run_sections` runs them in turn or side by side
+(each on a thread of its own, their tasks sharing one executor), timing
+each (an experiment that cannot run here, the gantry without MuJoCo say,
+is a section that says why), the outcomes in the sections' order either
+way; :func:`page` writes the one self-contained Markdown
 page: the command line, the package version, each section's table (with
 its intervals, control and bound, as the experiment prints them), figures
 and time.
@@ -60,21 +62,54 @@ def run_sections(
     sections: Sequence[Section],
     clock: Clock | None = None,
     progress: Callable[[int, int], None] | None = None,
+    side_by_side: bool = False,
 ) -> list[Outcome]:
-    """Each section run in turn and timed (its run, not the formatting of
-    its table); `progress(done, total)` counts sections. An extra not
-    installed (ImportError) skips its section, saying why; an error of one
-    section (ValueError, OSError, RuntimeError) is written in its place; the
-    others still run."""
+    """Each section run and timed (its run, not the formatting of its
+    table), in turn or `side_by_side`, the outcomes in the order of
+    `sections`; `progress(done, total)` counts sections as they end. An
+    extra not installed (ImportError) skips its section, saying why; an
+    error of one section (ValueError, OSError, RuntimeError) is written in
+    its place; the others still run."""
     import time
 
     now = clock or time.monotonic
+    if side_by_side:
+        return _side_by_side(sections, now, progress)
     out = []
     for k, section in enumerate(sections):
         out.append(_run_one(section, now))
         if progress is not None:
             progress(k + 1, len(sections))
     return out
+
+
+def _side_by_side(
+    sections: Sequence[Section], now: Clock, progress: Callable[[int, int], None] | None
+) -> list[Outcome]:
+    """Each section on a thread of its own (daemon threads: Ctrl-C does not
+    wait for them); the outcomes in the order of `sections`."""
+    import queue
+    import threading
+
+    ended: queue.Queue[tuple[int, Outcome | BaseException]] = queue.Queue()
+
+    def one(k: int, section: Section) -> None:
+        try:
+            ended.put((k, _run_one(section, now)))
+        except BaseException as error:  # handed to the caller's thread, raised there
+            ended.put((k, error))
+
+    for k, section in enumerate(sections):
+        threading.Thread(target=one, args=(k, section), daemon=True).start()
+    out: list[Outcome | None] = [None] * len(sections)
+    for done in range(1, len(sections) + 1):
+        k, outcome = ended.get()
+        if isinstance(outcome, BaseException):
+            raise outcome
+        out[k] = outcome
+        if progress is not None:
+            progress(done, len(sections))
+    return [o for o in out if o is not None]
 
 
 def _run_one(section: Section, now: Clock) -> Outcome:
@@ -92,17 +127,27 @@ def _run_one(section: Section, now: Clock) -> Outcome:
 
 
 def page(
-    outcomes: Sequence[Outcome], *, command_line: str, version: str, quick: bool, note: str = ""
+    outcomes: Sequence[Outcome],
+    *,
+    command_line: str,
+    version: str,
+    quick: bool,
+    note: str = "",
+    wall: float | None = None,
 ) -> str:
     """The Markdown page: a heading with the command line, the version and
-    the total time, then a section per experiment."""
-    total = sum(o.seconds for o in outcomes)
+    the total time (the sections' times added, or the `wall` time of
+    sections run side by side), then a section per experiment."""
+    if wall is None:
+        total = _seconds(sum(o.seconds for o in outcomes))
+    else:
+        total = f"{_seconds(wall)} (the sections side by side, each timed on its own clock)"
     lines = [
         "# The laboratory's answers: every experiment of Beyond 1982",
         "",
         f"- command: `{command_line}`",
         f"- package version: {version}",
-        f"- total time: {_seconds(total)}",
+        f"- total time: {total}",
     ]
     if quick:
         lines.append(
