@@ -499,7 +499,7 @@ def test_the_controls_episodes_are_its_own(monkeypatch):
     assert document["control"]["episodes"] == 3
     assert len(document["control"]["reached_by_episode"]) == 3
     assert len(document["rows"][0]["reached_by_episode"]) == 1
-    with pytest.raises(ValueError, match="control_episodes must be positive"):
+    with pytest.raises(ValueError, match="^control_episodes must be positive$"):
         layers.run(1, control_episodes=0)
     assert layers.EXPERIMENT.quick["control_episodes"] == layers.QUICK_CONTROL_EPISODES
     assert layers.QUICK_CONTROL_EPISODES < layers.CONTROL_EPISODES

@@ -435,24 +435,31 @@ def run_control(
 def perfect_steps(starts=STARTS, low: int = -60, high: int = 100) -> list[int]:
     """The fewest increment steps (each joint -1, 0 or +1) from each start to
     within RADIUS of the goal without entering the wall: a breadth-first
-    search over the lattice low..high per joint (-1 if none)."""
+    search over the lattice low..high per joint (-1 if none), ended once
+    every start is reached."""
     axis = np.arange(low, high + 1)
-    x, y, z = np.meshgrid(axis, axis, axis, indexing="ij")
-    wall = np.ones(x.shape, bool)
+    x, y, z = axis[:, None, None], axis[None, :, None], axis[None, None, :]
+    wall = np.ones((len(axis),) * 3, bool)
     for coordinate, (lo, hi) in zip((x, y, z), OBSTACLE, strict=True):
         wall &= (lo <= coordinate) & (coordinate <= hi)
     reached = (x - GOAL[0]) ** 2 + (y - GOAL[1]) ** 2 + (z - GOAL[2]) ** 2 <= RADIUS**2
     steps = np.where(reached, 0, -1)
-    n = 0
-    while True:
-        grown = _dilate(reached) & ~wall
-        fresh = grown & ~reached
+    at = [tuple(p - low for p in start) for start in starts]
+    centre = [g - low for g in GOAL]
+    n, open_ = 0, ~wall
+    while not all(reached[a] for a in at):
+        # what step n + 1 reaches lies within RADIUS + n + 1 of the goal on every joint
+        near = tuple(
+            slice(max(c - int(RADIUS) - n - 1, 0), c + int(RADIUS) + n + 2) for c in centre
+        )
+        grown = _dilate(reached[near]) & open_[near]
+        fresh = grown & ~reached[near]
         if not fresh.any():
             break
         n += 1
-        steps[fresh] = n
-        reached = grown
-    return [int(steps[tuple(p - low for p in start)]) for start in starts]
+        steps[near][fresh] = n
+        reached[near] = grown
+    return [int(steps[a]) for a in at]
 
 
 @functools.cache
@@ -495,8 +502,10 @@ def run(
     arithmetic, with the control (`control_episodes` of its own, default
     :data:`CONTROL_EPISODES`); a JSON-ready document."""
     control_episodes = CONTROL_EPISODES if control_episodes is None else control_episodes
-    if episodes < 1 or episode_steps < 1 or control_episodes < 1:
-        raise ValueError("episodes, episode_steps and control_episodes must be positive")
+    if episodes < 1 or episode_steps < 1:
+        raise ValueError("episodes and episode_steps must be positive")
+    if control_episodes < 1:
+        raise ValueError("control_episodes must be positive")
     kinds = arithmetics(arithmetic)
     rnds = states(count)
     pieces = chunks(rnds, chunk)
