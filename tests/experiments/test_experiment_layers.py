@@ -168,9 +168,45 @@ def _run(extra, capsys):
     return status, out, err
 
 
-def test_the_command_prints_its_table_and_a_rerun_agrees(short, capsys):
-    status, first, err = _run([], capsys)
-    assert status == 0 and err == ""
+def _quiet(argv):
+    import contextlib
+    import io
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = experiment_main([*ARGS, *argv])
+    return status, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture(scope="module")
+def command_runs(tmp_path_factory):
+    """The command on the short schedule twice: with --json (and --plot, where
+    matplotlib is), then plain, the rerun; and once --wide in float alone."""
+    try:
+        import matplotlib  # noqa: F401
+
+        plotted = True
+    except ImportError:
+        plotted = False
+    folder = tmp_path_factory.mktemp("layers")
+    extra = ["--json", str(folder / "layers.json")] + (["--plot", str(folder)] if plotted else [])
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(layers, "FROZEN_STEPS", 15)
+        patch.setattr(layers, "CONTROL_EPISODES", 3)
+        first = _quiet(extra)
+        again = _quiet([])
+        wide = _quiet(["--wide", "--arithmetic", "float", "--no-control"])
+    return folder, plotted, first, again, wide
+
+
+def test_the_command_prints_its_table_and_a_rerun_agrees(command_runs):
+    folder, plotted, (status, told, err), (again, first, err_again), wide = command_runs
+    assert status == again == wide[0] == 0 and err == err_again == wide[2] == ""
+    written = sorted(
+        ["layers.json"] + (["layers-frozen.png", "layers-reached.png"] if plotted else [])
+    )
+    assert told.startswith(first)  # the rerun's table, then a line for each file
+    assert sorted(told[len(first) :].splitlines()) == [f"wrote {folder / n}" for n in written]
     lines = first.splitlines()
     block = 3 + len(layers.NETWORKS) + 2  # blank, arithmetic, header; networks; control, bound
     assert len(lines) == 3 + 2 * block + 9
@@ -180,29 +216,30 @@ def test_the_command_prints_its_table_and_a_rerun_agrees(short, capsys):
         names = [line[: layers.NAME].rstrip() for line in lines[at + 3 : at + block]]
         assert names == [*layers.NETWORKS, layers.CONTROL, "perfect controller (bound)"]
     assert max(map(len, lines)) <= 80
-    assert _run([], capsys)[1] == first
-    wide = _run(["--wide", "--arithmetic", "float"], capsys)[1].splitlines()
-    assert max(map(len, wide)) > 80 and "float:" in wide and "fixed:" not in wide
+    shown = wide[1].splitlines()
+    assert max(map(len, shown)) > 80 and "float:" in shown and "fixed:" not in shown
+    assert layers.CONTROL not in wide[1]
 
 
-def test_the_json_and_the_figures(short, tmp_path, capsys):
-    pytest.importorskip("matplotlib")
-    path = tmp_path / "layers.json"
-    status, _, _ = _run(["--json", str(path), "--plot", str(tmp_path)], capsys)
+def test_the_json_and_the_figures(command_runs):
+    folder, plotted, (status, _, _), _, _ = command_runs
     assert status == 0
-    document = json.loads(path.read_text())
+    document = json.loads((folder / "layers.json").read_text())
     assert document["experiment"] == "layers" and document["task"] == "obstacle"
     assert document["obstacle"] == [[15, 25], [-40, 40], [-40, 40]]
     assert [row["network"] for row in document["rows"]] == [*layers.NETWORKS] * 2
     assert [row["arithmetic"] for row in document["rows"]] == ["fixed"] * 10 + ["float"] * 10
     assert all(len(row["reached_by_episode"]) == 2 for row in document["rows"])
     assert len(document["control"]["reached_by_episode"]) == 3  # its own episodes
+    assert document["control"]["episodes"] == 3
     assert document["bound"] == {
         "steps": [87, 71, 91, 66],
         "reached_in_episode": False,
         "reached_frozen": False,
     }
-    assert sorted(p.name for p in tmp_path.iterdir()) == [
+    if not plotted:
+        pytest.skip("matplotlib is not installed: no figures")
+    assert sorted(p.name for p in folder.iterdir()) == [
         "layers-frozen.png",
         "layers-reached.png",
         "layers.json",
