@@ -521,9 +521,13 @@ def test_the_fast_control_reads_the_same_boxes():
 
 def test_the_fast_control_walks_and_is_paid_as_the_reference():
     """One episode from each of a table of places, learning and greedy."""
-    for start in [(26, 0, 0), (26, 40, 0), (3, 3, 3), (101, 0, 0), (0, -101, 99), (20, 0, 0)]:
+    faces = [(26, 40, 40), (26, -40, -40), (14, 40, -40), (20, 41, 40), (20, 40, 41), (26, 0, 40)]
+    faces += [(20, -41, -40), (20, 0, -41), (14, 0, 0), (25, 41, 0), (15, 0, 41), (26, 41, 41)]
+    places = [(26, 0, 0), (26, 40, 0), (3, 3, 3), (101, 0, 0), (0, -101, 99), (20, 0, 0)]
+    runs = [(p, s) for p in places for s in (9, 10)] + [(p, s) for p in faces for s in range(8)]
+    for start, seed in runs:
         for learn in (True, False):
-            fast, slow = layers.FastQControl(9), layers.QControl(9)
+            fast, slow = layers.FastQControl(seed), layers.QControl(seed)
             fast.position = slow.position = start
             assert fast.episode(80, learn) == slow.episode(80, learn)
             assert fast.position == slow.position
