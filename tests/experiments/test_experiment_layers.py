@@ -524,6 +524,7 @@ def test_the_fast_control_walks_and_is_paid_as_the_reference():
     faces = [(26, 40, 40), (26, -40, -40), (14, 40, -40), (20, 41, 40), (20, 40, 41), (26, 0, 40)]
     faces += [(20, -41, -40), (20, 0, -41), (14, 0, 0), (25, 41, 0), (15, 0, 41), (26, 41, 41)]
     places = [(26, 0, 0), (26, 40, 0), (3, 3, 3), (101, 0, 0), (0, -101, 99), (20, 0, 0)]
+    places += [(100, 0, 0), (-100, 50, 0), (0, 100, -100), (100, -100, 100)]  # the workspace's edge
     runs = [(p, s) for p in places for s in (9, 10)] + [(p, s) for p in faces for s in range(8)]
     for start, seed in runs:
         for learn in (True, False):
