@@ -168,9 +168,45 @@ def _run(extra, capsys):
     return status, out, err
 
 
-def test_the_command_prints_its_table_and_a_rerun_agrees(short, capsys):
-    status, first, err = _run([], capsys)
-    assert status == 0 and err == ""
+def _quiet(argv):
+    import contextlib
+    import io
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = experiment_main([*ARGS, *argv])
+    return status, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture(scope="module")
+def command_runs(tmp_path_factory):
+    """The command on the short schedule twice: with --json (and --plot, where
+    matplotlib is), then plain, the rerun; and once --wide in float alone."""
+    try:
+        import matplotlib  # noqa: F401
+
+        plotted = True
+    except ImportError:
+        plotted = False
+    folder = tmp_path_factory.mktemp("layers")
+    extra = ["--json", str(folder / "layers.json")] + (["--plot", str(folder)] if plotted else [])
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(layers, "FROZEN_STEPS", 15)
+        patch.setattr(layers, "CONTROL_EPISODES", 3)
+        first = _quiet(extra)
+        again = _quiet([])
+        wide = _quiet(["--wide", "--arithmetic", "float", "--no-control"])
+    return folder, plotted, first, again, wide
+
+
+def test_the_command_prints_its_table_and_a_rerun_agrees(command_runs):
+    folder, plotted, (status, told, err), (again, first, err_again), wide = command_runs
+    assert status == again == wide[0] == 0 and err == err_again == wide[2] == ""
+    written = sorted(
+        ["layers.json"] + (["layers-frozen.png", "layers-reached.png"] if plotted else [])
+    )
+    assert told.startswith(first)  # the rerun's table, then a line for each file
+    assert sorted(told[len(first) :].splitlines()) == [f"wrote {folder / n}" for n in written]
     lines = first.splitlines()
     block = 3 + len(layers.NETWORKS) + 2  # blank, arithmetic, header; networks; control, bound
     assert len(lines) == 3 + 2 * block + 9
@@ -180,29 +216,30 @@ def test_the_command_prints_its_table_and_a_rerun_agrees(short, capsys):
         names = [line[: layers.NAME].rstrip() for line in lines[at + 3 : at + block]]
         assert names == [*layers.NETWORKS, layers.CONTROL, "perfect controller (bound)"]
     assert max(map(len, lines)) <= 80
-    assert _run([], capsys)[1] == first
-    wide = _run(["--wide", "--arithmetic", "float"], capsys)[1].splitlines()
-    assert max(map(len, wide)) > 80 and "float:" in wide and "fixed:" not in wide
+    shown = wide[1].splitlines()
+    assert max(map(len, shown)) > 80 and "float:" in shown and "fixed:" not in shown
+    assert layers.CONTROL not in wide[1]
 
 
-def test_the_json_and_the_figures(short, tmp_path, capsys):
-    pytest.importorskip("matplotlib")
-    path = tmp_path / "layers.json"
-    status, _, _ = _run(["--json", str(path), "--plot", str(tmp_path)], capsys)
+def test_the_json_and_the_figures(command_runs):
+    folder, plotted, (status, _, _), _, _ = command_runs
     assert status == 0
-    document = json.loads(path.read_text())
+    document = json.loads((folder / "layers.json").read_text())
     assert document["experiment"] == "layers" and document["task"] == "obstacle"
     assert document["obstacle"] == [[15, 25], [-40, 40], [-40, 40]]
     assert [row["network"] for row in document["rows"]] == [*layers.NETWORKS] * 2
     assert [row["arithmetic"] for row in document["rows"]] == ["fixed"] * 10 + ["float"] * 10
     assert all(len(row["reached_by_episode"]) == 2 for row in document["rows"])
     assert len(document["control"]["reached_by_episode"]) == 3  # its own episodes
+    assert document["control"]["episodes"] == 3
     assert document["bound"] == {
         "steps": [87, 71, 91, 66],
         "reached_in_episode": False,
         "reached_frozen": False,
     }
-    assert sorted(p.name for p in tmp_path.iterdir()) == [
+    if not plotted:
+        pytest.skip("matplotlib is not installed: no figures")
+    assert sorted(p.name for p in folder.iterdir()) == [
         "layers-frozen.png",
         "layers-reached.png",
         "layers.json",
@@ -438,3 +475,73 @@ def test_the_rows_are_each_network_on_every_state(monkeypatch):
         assert row["reached_by_episode"] == alone["reached"].mean(axis=1).tolist()
     distances = [row["distance"]["median"] for row in document["rows"]]
     assert len(set(distances)) > 1  # the networks differ, so a mixed row would show
+
+
+# -- the control's fast form against its reference ---------------------------------------
+# FastQControl is QControl in plain Python numbers: every figure the same to the bit.
+
+
+def _same(a: dict, b: dict) -> bool:
+    return a.keys() == b.keys() and all(
+        np.array_equal(a[k], b[k]) and a[k].dtype == b[k].dtype for k in a
+    )
+
+
+@pytest.mark.parametrize(
+    "rnds, episodes, episode_steps, obstacle, starts",
+    [
+        ([45974, 0], 40, 500, None, None),  # the task's own
+        ([1], 100, 200, ((7, 9), (-6, 6), (-6, 6)), ((14, 0, 0),)),  # it gets round
+        ([3], 30, 200, None, ((96, 99, -97), (-103, 0, 5))),  # out of the workspace: -100
+        ([5], 60, 30, ((-50, 50), (-50, 50), (-50, 50)), ((10, 0, 0), (4, 5, -5))),  # inside
+        ([12345], 3, 3000, None, ((-300, 250, 0),)),  # past the boxes' edges
+    ],
+)
+def test_the_fast_control_is_its_reference(
+    rnds, episodes, episode_steps, obstacle, starts, monkeypatch
+):
+    if obstacle is not None:
+        monkeypatch.setattr(layers, "OBSTACLE", obstacle)
+    if starts is not None:
+        monkeypatch.setattr(layers, "STARTS", starts)
+    fast = layers.run_control(rnds, episodes, episode_steps)
+    reference = layers.run_control(rnds, episodes, episode_steps, reference=True)
+    assert _same(fast, reference)
+    assert fast["steps"].any() == (obstacle is not None and obstacle[0] == (7, 9))
+
+
+def test_the_fast_control_reads_the_same_boxes():
+    for p in range(-400, 400):
+        for other in (-106, -105, 0, 4, 5, 114, 115):
+            assert layers._box3(p, other, -p) == layers.q_box((p, other, -p))
+        box, low, high = layers._span(p)
+        assert low <= p <= high and box == layers.q_box((-200, -200, p))
+        assert (low == -math.inf) == (box == 0) and (high == math.inf) == (box == layers._SIDE - 1)
+
+
+def test_the_fast_control_walks_and_is_paid_as_the_reference():
+    """One episode from each of a table of places, learning and greedy."""
+    faces = [(26, 40, 40), (26, -40, -40), (14, 40, -40), (20, 41, 40), (20, 40, 41), (26, 0, 40)]
+    faces += [(20, -41, -40), (20, 0, -41), (14, 0, 0), (25, 41, 0), (15, 0, 41), (26, 41, 41)]
+    places = [(26, 0, 0), (26, 40, 0), (3, 3, 3), (101, 0, 0), (0, -101, 99), (20, 0, 0)]
+    places += [(100, 0, 0), (-100, 50, 0), (0, 100, -100), (100, -100, 100)]  # the workspace's edge
+    runs = [(p, s) for p in places for s in (9, 10)] + [(p, s) for p in faces for s in range(8)]
+    for start, seed in runs:
+        for learn in (True, False):
+            fast, slow = layers.FastQControl(seed), layers.QControl(seed)
+            fast.position = slow.position = start
+            assert fast.episode(80, learn) == slow.episode(80, learn)
+            assert fast.position == slow.position
+            assert np.array_equal(np.array(fast.q), slow.q)
+
+
+def test_the_controls_episodes_are_its_own(monkeypatch):
+    monkeypatch.setattr(layers, "FROZEN_STEPS", 5)
+    document = layers.run(1, episodes=1, episode_steps=5, control_episodes=3, workers=1)
+    assert document["control"]["episodes"] == 3
+    assert len(document["control"]["reached_by_episode"]) == 3
+    assert len(document["rows"][0]["reached_by_episode"]) == 1
+    with pytest.raises(ValueError, match="^control_episodes must be positive$"):
+        layers.run(1, control_episodes=0)
+    assert layers.EXPERIMENT.quick["control_episodes"] == layers.QUICK_CONTROL_EPISODES
+    assert layers.QUICK_CONTROL_EPISODES < layers.CONTROL_EPISODES
