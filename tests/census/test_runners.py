@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from asn.census import runners
-from asn.census.states import spread_states
+from asn.census.states import cycle_states
 from asn.experiments import common
 
 
@@ -19,13 +19,13 @@ def test_the_experiments_run_on_the_census_runners():
     "rnds, want",
     [
         (None, np.arange(65536)),
-        (3, spread_states(3)),
-        (np.int64(5), spread_states(5)),
+        (3, cycle_states(3)),
+        (np.int64(5), cycle_states(5)),
         ([7, 9], [7, 9]),
         (np.array([[1], [2]]), [1, 2]),
     ],
 )
-def test_states_are_all_a_count_spread_or_those_named(rnds, want):
+def test_states_are_all_a_count_along_the_cycle_or_those_named(rnds, want):
     assert runners.states(rnds).tolist() == np.asarray(want).tolist()
 
 

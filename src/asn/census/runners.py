@@ -26,7 +26,7 @@ from asn.cells import N_STATES
 from asn.census.merge import merge
 from asn.census.phases import run_session
 from asn.census.session import APPENDIX_A, Session
-from asn.census.states import spread_states
+from asn.census.states import cycle_states
 
 DEFAULT_CHUNK = 4096  # RND states per task
 
@@ -119,18 +119,20 @@ def _session(session, learn_steps, c, std, curve_every) -> Session:
 
 
 def states(rnds=None) -> np.ndarray:
-    """The RND states to run: all 65,536 for None, a count of them spread
-    evenly (45974 among them, :func:`asn.census.spread_states`), or a
+    """The RND states to run: all 65,536 for None, a count of them evenly
+    along RND's cycle (45974 among them, :func:`asn.census.states.cycle_states`:
+    neighbours 65,536/count draws apart, so their noise is as far apart as
+    the cycle allows), or a
     sequence of states (census's --rnds), checked (none, or one outside
     0..65535, is refused).
 
     >>> states(3).tolist(), states([7, 9]).tolist(), len(states())
-    ([2283, 24128, 45974], [7, 9], 65536)
+    ([11888, 18817, 45974], [7, 9], 65536)
     """
     if rnds is None:
         return np.arange(N_STATES, dtype=np.int64)
     if np.ndim(rnds) == 0:
-        return spread_states(int(rnds))
+        return cycle_states(int(rnds))
     chosen = np.asarray(rnds, dtype=np.int64).reshape(-1)
     if chosen.size == 0:
         raise ValueError("no RND states to run")

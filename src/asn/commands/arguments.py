@@ -16,7 +16,8 @@ from typing import Any
 import numpy as np
 
 from asn.cells import N_STATES
-from asn.census import CELL_RANGE, TAIL, parse_ints, parse_states, spread_states
+from asn.census import CELL_RANGE, TAIL, parse_ints, parse_states
+from asn.census.states import cycle_states
 from asn.core.config import OPTIONS, OPTIONS_BY_NAME, Config, Option
 
 Check = Callable[[str], int]
@@ -118,11 +119,12 @@ def add_session_arguments(
 
 
 def states_from(args: argparse.Namespace) -> np.ndarray:
-    """The states --rnds or --count name (all 65,536 if neither)."""
+    """The states --rnds or --count name (all 65,536 if neither); a count
+    is taken evenly along RND's cycle (:func:`asn.census.states.cycle_states`)."""
     if args.rnds is not None:
         return args.rnds
     if args.count is not None:
-        return spread_states(args.count)
+        return cycle_states(args.count)
     return np.arange(N_STATES, dtype=np.int64)
 
 

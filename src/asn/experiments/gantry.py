@@ -32,7 +32,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from asn.census import APPENDIX_A, TAIL, Session, period, spread_states
+from asn.census import APPENDIX_A, TAIL, Session, period
+from asn.census.states import cycle_states
 from asn.core.machine import APPENDIX_A_RND, Machine
 from asn.core.plant import CartesianManipulator, PlantError
 from asn.experiments import Experiment
@@ -40,7 +41,7 @@ from asn.experiments import Experiment
 SETTLES = (0.1, 0.025, 0.02, 0.01, 0.005, 0.002)
 """Settling times (simulated seconds per ACT) the experiment compares by default."""
 COUNT = 64
-"""RND states in the default sample (:func:`asn.census.spread_states`)."""
+"""RND states in the default sample (:func:`asn.census.states.cycle_states`)."""
 
 Progress = Callable[[int, int], None]
 """Told (runs done, runs in all) as the experiment goes."""
@@ -242,8 +243,8 @@ def experiment(
 
 
 def sample(count: int = COUNT) -> list[int]:
-    """The experiment's sample: `count` states spread over 0..65535, 45974 among them."""
-    return spread_states(count, APPENDIX_A_RND).tolist()
+    """The experiment's sample: `count` states evenly along RND's cycle, 45974 among them."""
+    return cycle_states(count).tolist()
 
 
 def _number(value: float | None) -> str:
