@@ -55,6 +55,9 @@ __all__ = [
     "paired_difference",
     "share_interval",
     "share_evidence",
+    "cluster_interval",
+    "cluster_difference",
+    "unpaired_difference",
 ]
 
 LEVEL = 0.95
@@ -402,6 +405,167 @@ def paired_difference(
         "n_effective": round(found.n_effective, 1),
         "block": found.block,
     }
+
+
+# -- placements as the unit: the cluster bootstrap ------------------------------
+
+
+def _clusters(values, clusters) -> tuple[np.ndarray, list[np.ndarray]]:
+    """The values, flat, and the indices of each cluster's values (clusters
+    in sorted order of their labels); one label per value."""
+    data = np.asarray(values, dtype=float).reshape(-1)
+    labels = np.asarray(clusters).reshape(-1)
+    if labels.size != data.size or data.size == 0:
+        raise ValueError(f"one cluster label per value: {labels.size} labels, {data.size} values")
+    names, which = np.unique(labels, return_inverse=True)
+    return data, [np.flatnonzero(which == k) for k in range(names.size)]
+
+
+def cluster_interval(
+    values,
+    clusters,
+    statistic: Statistic = np.median,
+    *,
+    resamples: int = RESAMPLES,
+    level: float = LEVEL,
+    seed: int = 1982,
+) -> dict:
+    """The cluster bootstrap: a claim over placements resampled by placement.
+
+    `clusters` labels each value with its placement (a goal, a test); a
+    resample draws as many placements as there are, with replacement, and
+    takes `statistic` of every value of the placements drawn; the interval
+    is its percentile interval. JSON-ready: "estimate", "interval",
+    "clusters" (how many placements: the n of the claim).
+
+    >>> cluster_interval([1, 1, 5, 5], [0, 0, 1, 1], np.mean, resamples=200, seed=0)
+    {'estimate': 3.0, 'interval': [1.0, 5.0], 'clusters': 2}
+    """
+    if resamples < 1:
+        raise ValueError(f"resamples must be at least 1, not {resamples}")
+    data, members = _clusters(values, clusters)
+    picks = np.random.default_rng(seed).integers(0, len(members), size=(resamples, len(members)))
+    estimates = np.array(
+        [statistic(data[np.concatenate([members[k] for k in row])]) for row in picks]
+    )
+    return {
+        "estimate": float(statistic(data)),
+        "interval": list(_percentiles(estimates, level)),
+        "clusters": len(members),
+    }
+
+
+def cluster_difference(
+    first,
+    second,
+    clusters,
+    statistic: Statistic = np.mean,
+    *,
+    resamples: int = RESAMPLES,
+    level: float = LEVEL,
+    seed: int = 1982,
+) -> dict:
+    """One condition against another on the same values, by placement.
+
+    "difference" = statistic(first) - statistic(second), its cluster
+    bootstrap "interval" (the same placements drawn for both), "differ"
+    where it excludes 0; "lower_in" counts the placements where `first`'s
+    statistic is below `second`'s, of "clusters", and "sign_test_p" is the
+    exact sign test over the placements.
+
+    >>> found = cluster_difference([1, 2, 3, 4], [2, 3, 3, 3], [0, 0, 1, 1], resamples=50)
+    >>> found["difference"], found["lower_in"], found["clusters"], found["sign_test_p"]
+    (-0.25, 1, 2, 1.0)
+    """
+    a = np.asarray(first, dtype=float).reshape(-1)
+    b = np.asarray(second, dtype=float).reshape(-1)
+    if a.shape != b.shape:
+        raise ValueError(f"paired values need equal shapes, not {a.shape} and {b.shape}")
+    _, members = _clusters(a, clusters)
+    picks = np.random.default_rng(seed).integers(0, len(members), size=(resamples, len(members)))
+    estimates = []
+    for row in picks:
+        chosen = np.concatenate([members[k] for k in row])
+        estimates.append(statistic(a[chosen]) - statistic(b[chosen]))
+    low, high = _percentiles(np.array(estimates), level)
+    each_a = [float(statistic(a[m])) for m in members]
+    each_b = [float(statistic(b[m])) for m in members]
+    return {
+        "difference": float(statistic(a) - statistic(b)),
+        "interval": [low, high],
+        "differ": bool(low > 0 or high < 0),
+        "lower_in": int(sum(x < y for x, y in zip(each_a, each_b, strict=True))),
+        "clusters": len(members),
+        "sign_test_p": paired_sign_test(each_a, each_b),
+    }
+
+
+# -- independent runs, unpaired ---------------------------------------------------
+
+
+def unpaired_difference(
+    first,
+    second,
+    statistic: Statistic = np.mean,
+    *,
+    resamples: int = RESAMPLES,
+    level: float = LEVEL,
+    seed: int = 1982,
+) -> dict:
+    """Two conditions on runs that share nothing: statistic(first) -
+    statistic(second), its bootstrap "interval" (each sample resampled on
+    its own), "differ" where it excludes 0, and the two-sided
+    Mann-Whitney "mann_whitney_p" (normal approximation with the ties'
+    correction; 1 where every value is tied), "n" of each.
+
+    >>> found = unpaired_difference([5.0, 6, 7], [1.0, 2, 3], resamples=200)
+    >>> found["difference"], found["differ"], found["n"]
+    (4.0, True, [3, 3])
+    """
+    a = np.asarray(first, dtype=float).reshape(-1)
+    b = np.asarray(second, dtype=float).reshape(-1)
+    if a.size == 0 or b.size == 0:
+        raise ValueError("an unpaired difference needs values on both sides")
+    rng = np.random.default_rng(seed)
+    rows_a = rng.integers(0, a.size, size=(resamples, a.size))
+    rows_b = rng.integers(0, b.size, size=(resamples, b.size))
+    estimates = np.array(
+        [statistic(a[x]) - statistic(b[y]) for x, y in zip(rows_a, rows_b, strict=True)]
+    )
+    low, high = _percentiles(estimates, level)
+    return {
+        "difference": float(statistic(a) - statistic(b)),
+        "interval": [low, high],
+        "differ": bool(low > 0 or high < 0),
+        "mann_whitney_p": mann_whitney(a, b),
+        "n": [int(a.size), int(b.size)],
+    }
+
+
+def mann_whitney(first, second) -> float:
+    """The two-sided Mann-Whitney U test's p-value, by the normal
+    approximation with the tie correction (mid-ranks).
+
+    >>> round(mann_whitney([1, 2, 3, 4, 5], [6, 7, 8, 9, 10]), 4)
+    0.0122
+    >>> mann_whitney([1, 1], [1, 1])
+    1.0
+    """
+    a = np.asarray(first, dtype=float).reshape(-1)
+    b = np.asarray(second, dtype=float).reshape(-1)
+    n1, n2 = a.size, b.size
+    both = np.concatenate([a, b])
+    values, inverse, counts = np.unique(both, return_inverse=True, return_counts=True)
+    ends = np.cumsum(counts)
+    ranks = (ends - (counts - 1) / 2.0)[inverse]
+    u = float(ranks[:n1].sum()) - n1 * (n1 + 1) / 2.0
+    n = n1 + n2
+    ties = float((counts**3 - counts).sum())
+    variance = n1 * n2 / 12.0 * ((n + 1) - ties / (n * (n - 1))) if n > 1 else 0.0
+    if variance <= 0:
+        return 1.0
+    z = (abs(u - n1 * n2 / 2.0) - 0.5) / math.sqrt(variance)
+    return min(1.0, math.erfc(max(z, 0.0) / math.sqrt(2.0)))
 
 
 # -- exact intervals for shares ---------------------------------------------------
