@@ -805,22 +805,39 @@ def test_actuator_table():
     assert max(len(line) for line in actuator.format_table(document).splitlines()) <= 80
 
 
+def _ranked(encoder: str, apart: bool, **against) -> dict:
+    return {
+        "arithmetic": "fixed",
+        "scale": "scaled",
+        "encoder": encoder,
+        "apart_from_next": apart,
+        **against,
+    }
+
+
 def test_representation_table():
+    over_goals = {"estimate": 3.6, "interval": [3.16, 4.12], "clusters": 16}
     document = {
         "states": 1024,
         "places": 16,
         "session": {"learn_steps": [1000, 2000]},
         "rows": [
-            {"encoder": "tiles 4x5", "c": 275, "inputs": 60, "arithmetic": "fixed", **_short_row()}
+            {
+                "encoder": "tiles 4x5",
+                "c": 275,
+                "inputs": 60,
+                "arithmetic": "fixed",
+                **_short_row(),
+                "frozen_over_goals": over_goals,
+            }
         ],
         "order": [
-            {"arithmetic": "fixed", "scale": "scaled", "encoder": "ramps", "apart_from_next": True},
-            {
-                "arithmetic": "fixed",
-                "scale": "scaled",
-                "encoder": "tiles 4x5",
-                "apart_from_next": False,
-            },
+            _ranked("ramps", True, lower_in=11, goals=16),
+            _ranked("tiles 4x5", False),
+        ],
+        "order_learned": [
+            _ranked("tiles 4x5", False, lower_in=9, goals=16),
+            _ranked("ramps", False),
         ],
     }
     assert representation.format_table(document) == (
@@ -830,8 +847,12 @@ def test_representation_table():
         "in fixed point (16-bit cells):\n"
         "encoder      C  in" + SHORT_HEADER + "\n"
         "tiles 4x5  275  60" + SHORT_ROW + "\n"
-        "most precise first (fixed, C scaled; < intervals apart, ~ not): ramps < tiles\n"
-        "4x5\n"
+        "frozen d in fixed, 95% interval over the 16 goals (cluster bootstrap): tiles 4x5\n"
+        "C 275 [3.16, 4.12]\n"
+        "most precise first by frozen (fixed, C scaled; < the paired difference over the\n"
+        "goals excludes 0, ~ not; lower in k/n goals): ramps < (11/16) tiles 4x5\n"
+        "most precise first by d@2000 (fixed, C scaled; < the paired difference over the\n"
+        "goals excludes 0, ~ not; lower in k/n goals): tiles 4x5 ~ (9/16) ramps\n"
     )
     assert "name" not in document["rows"][0]
 

@@ -17,6 +17,16 @@ frozen start. Learning speed is the distance after 250 and 1,000 steps
 (and the whole curve); precision the distance after 2,000 and at the end
 of the frozen runs, with its 95% interval over the states and the bound.
 
+Evidence over placements. A claim that one code is more precise than
+another is a claim over goals, so beside each row's interval over the
+states (the block bootstrap along RND's cycle, with its n_effective) the
+frozen median has its cluster bootstrap over the 16 goals
+(:func:`asn.experiments.measures.cluster_interval`), and the order by
+precision, both at d@2000 and frozen, calls neighbours apart only where
+the paired cluster bootstrap of the difference of their mean distances
+excludes 0 (:func:`asn.experiments.measures.cluster_difference`), with how
+many of the goals agree.
+
 Fair scale (inputs of different size). Boxes put one input of 1.00 on per
 joint, tiles T of 1/T, ramps two between 0 and 1.00: the same C moves the
 weights by different amounts. Each encoder runs with C as given (100) and
@@ -44,6 +54,7 @@ from asn.experiments.common import (
     curve_summary,
     figure_table,
     frozen_summary,
+    interval_text,
     learning_summary,
     make_batch,
     merge,
@@ -53,6 +64,7 @@ from asn.experiments.common import (
     states,
     wrapped,
 )
+from asn.experiments.measures import cluster_difference, cluster_interval
 
 __all__ = [
     "run",
@@ -63,6 +75,7 @@ __all__ = [
     "CURVE_EVERY",
     "ARITHMETIC",
     "goals_of",
+    "places_of",
     "input_energy",
     "scaled_c",
     "run_placed",
@@ -119,8 +132,19 @@ def goals_of(rnds) -> np.ndarray:
     """
     rng = np.random.default_rng([SEED, 2])
     places = rng.integers(-GOAL_RANGE, GOAL_RANGE + 1, size=(PLACES, 3))
+    return places[places_of(rnds)]
+
+
+def places_of(rnds) -> np.ndarray:
+    """Which of the :data:`PLACES` goals each state runs to, (M,) in 0..15.
+
+    >>> places_of([5, 7]).tolist() == places_of([5, 7, 9])[:2].tolist()
+    True
+    """
+    rng = np.random.default_rng([SEED, 2])
+    rng.integers(-GOAL_RANGE, GOAL_RANGE + 1, size=(PLACES, 3))
     which = rng.integers(0, PLACES, size=N_STATES)
-    return places[which[np.asarray(rnds, dtype=np.int64)]]
+    return which[np.asarray(rnds, dtype=np.int64)]
 
 
 def input_energy(config: Config) -> float:
@@ -187,7 +211,7 @@ def run(
     results = run_tasks(tasks, executor, workers, progress)
     n = len(pieces)
     merged = [merge(results[k * n : (k + 1) * n]) for k in range(len(cases))]
-    goals = goals_of(rnds)
+    goals, places = goals_of(rnds), places_of(rnds)
     rows = [
         {
             "encoder": label(config.encoder, _sizes(config)),
@@ -196,6 +220,7 @@ def run(
             "inputs": config.inputs,
             "arithmetic": a,
             **session_summary(result, SESSION, goals),
+            "frozen_over_goals": _over_goals(result["frozen_distance"], places),
         }
         for (a, config, scale, c), result in zip(cases, merged, strict=True)
     ]
@@ -208,7 +233,8 @@ def run(
         "goals": np.unique(goals, axis=0).tolist(),
         "arithmetic": arithmetic,
         "rows": rows,
-        "order": _order(rows),
+        "order": _order(rows, merged, places, "frozen"),
+        "order_learned": _order(rows, merged, places, "learned"),
         "differences": _differences(cases, merged),
         "curves": curve_summary(names, merged, CURVE_EVERY),
     }
@@ -218,30 +244,67 @@ def _sizes(config: Config) -> dict:
     return ENCODER_FORMS[config.encoder].sizes(config)
 
 
-def _order(rows: list[dict]) -> list[dict]:
+def _over_goals(frozen, places) -> dict:
+    """The frozen median's cluster bootstrap over the goals (each value
+    labelled by its state's goal)."""
+    labels = np.broadcast_to(places, np.shape(frozen))
+    return cluster_interval(frozen, labels, np.median)
+
+
+def _values(result: dict, which: str) -> np.ndarray:
+    """The distances the order ranks by: "frozen" (every frozen run's end,
+    (F, M)) or "learned" (at the last learning checkpoint, (M,))."""
+    if which == "frozen":
+        return np.asarray(result["frozen_distance"])
+    return np.asarray(result["distance"])[-1]
+
+
+def _labels(result: dict, which: str, places) -> np.ndarray:
+    """Each of :func:`_values`' distances labelled by its state's goal."""
+    return np.broadcast_to(places, _values(result, which).shape)
+
+
+def _median_of(row: dict, which: str) -> float:
+    if which == "frozen":
+        return row["frozen_distance"]["median"]
+    return row["distance"][str(SESSION.learn_steps[-1])]["median"]
+
+
+def _order(rows: list[dict], merged: list[dict], places, which: str) -> list[dict]:
     """Per arithmetic and scale, the rows from the most precise (lowest
-    frozen median) on, each with whether its interval separates it from
-    the next."""
+    median, `which` of "frozen" and "learned") on, each against the next:
+    "apart_from_next" where the paired cluster bootstrap over the goals of
+    the difference of the medians excludes 0, "lower_in" the goals where
+    its median is the lower, of "goals"."""
     out = []
     for key in dict.fromkeys((r["arithmetic"], r["scale"]) for r in rows):
         group = [
-            r
-            for r in rows
+            (r, m)
+            for r, m in zip(rows, merged, strict=True)
             if (r["arithmetic"], r["scale"]) == key
             or (r["arithmetic"] == key[0] and r["encoder"] == "ramps")
         ]
-        group.sort(key=lambda r: r["frozen_distance"]["median"])
-        for here, after in zip(group, group[1:] + [None], strict=True):
-            apart = (
-                after is not None
-                and here["frozen_distance"]["interval"][1] < after["frozen_distance"]["interval"][0]
+        group.sort(key=lambda pair: _median_of(pair[0], which))
+        for (here, mine), after in zip(group, group[1:] + [None], strict=True):
+            told = {"arithmetic": key[0], "scale": key[1], "encoder": here["encoder"]}
+            told["median"] = _median_of(here, which)
+            if after is None:
+                out.append({**told, "apart_from_next": False})
+                continue
+            found = cluster_difference(
+                _values(mine, which),
+                _values(after[1], which),
+                _labels(mine, which, places),
+                np.median,
             )
             out.append(
                 {
-                    "arithmetic": key[0],
-                    "scale": key[1],
-                    "encoder": here["encoder"],
-                    "apart_from_next": apart,
+                    **told,
+                    "apart_from_next": found["differ"],
+                    "difference": found["difference"],
+                    "interval": found["interval"],
+                    "lower_in": found["lower_in"],
+                    "goals": found["clusters"],
                 }
             )
     return out
@@ -275,22 +338,56 @@ def format_table(document: dict, wide: bool = False) -> str:
     table = figure_table(document, title, "encoder      C  in", "name", 18, wide)
     for row in document["rows"]:
         del row["name"]
-    return table + _order_lines(document.get("order", []))
+    return (
+        table
+        + _goal_lines(document)
+        + _order_lines(document.get("order", []), "frozen")
+        + _order_lines(document.get("order_learned", []), "d@" + str(_last(document)))
+    )
 
 
-def _order_lines(order: list[dict]) -> str:
+def _last(document: dict) -> int:
+    return document["session"]["learn_steps"][-1]
+
+
+def _goal_lines(document: dict) -> str:
+    """The frozen medians' intervals over the goals, where the rows have them."""
+    rows = [row for row in document["rows"] if "frozen_over_goals" in row]
+    if not rows:
+        return ""
     lines = ""
-    for key in dict.fromkeys((o["arithmetic"], o["scale"]) for o in order):
+    for a in dict.fromkeys(row["arithmetic"] for row in rows):
         told = [
-            o["encoder"] + (" <" if o["apart_from_next"] else " ~")
-            for o in order
-            if (o["arithmetic"], o["scale"]) == key
+            f"{row['encoder']} C {row['c']} " + interval_text(*row["frozen_over_goals"]["interval"])
+            for row in rows
+            if row["arithmetic"] == a
         ]
-        text = " ".join(told).rstrip(" <~")
+        goals = rows[0]["frozen_over_goals"]["clusters"]
         lines += wrapped(
-            f"most precise first ({key[0]}, C {key[1]}; < intervals apart, ~ not): {text}"
+            f"frozen d in {a}, 95% interval over the {goals} goals (cluster bootstrap): "
+            + "; ".join(told)
         )
     return lines
+
+
+def _order_lines(order: list[dict], measure: str) -> str:
+    lines = ""
+    for key in dict.fromkeys((o["arithmetic"], o["scale"]) for o in order):
+        told = [_ranked(o) for o in order if (o["arithmetic"], o["scale"]) == key]
+        text = " ".join(told).rstrip(" <~")
+        lines += wrapped(
+            f"most precise first by {measure} ({key[0]}, C {key[1]}; < the paired difference "
+            f"over the goals excludes 0, ~ not; lower in k/n goals): {text}"
+        )
+    return lines
+
+
+def _ranked(o: dict) -> str:
+    """One place of the order: the encoder, and its mark against the next."""
+    mark = " <" if o["apart_from_next"] else " ~"
+    if "lower_in" in o:
+        mark += f" ({o['lower_in']}/{o['goals']})"
+    return o["encoder"] + mark
 
 
 COUNT = 1024  # a sample: all 65,536 take well over a minute on two cores
