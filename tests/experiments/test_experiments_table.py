@@ -686,10 +686,14 @@ def test_goal_row_by_hand():
             "block": 1,
             "interval": [3.0, 9.0],
         },
+        # two tests: a resample of them is (0, 0), (0, 1) or (1, 1), medians 3.5, 5.5, 8.5
+        "distance_over_tests": {"estimate": 5.5, "interval": [3.5, 8.5], "clusters": 2},
         "within_5": 0.5,
-        "within_5_interval": list(bootstrap_interval(d <= 5, np.mean)),
+        "within_5_interval": pytest.approx(list(share_interval(1, 2))),  # 2 states, one share
+        "within_5_n_effective": 2.0,
         "closer": 0.5,
-        "closer_interval": [0.5, 0.5],  # each state has one test closer, one not
+        "closer_interval": pytest.approx([0.0126, 0.9874], abs=1e-4),  # 1 of 2, exact
+        "closer_n_effective": 2.0,
         "frozen": {"stopped": 0.5, "oscillating": 0.25, "cycle": 0.0, "unsettled": 0.25},
     }
 
@@ -701,7 +705,13 @@ def test_goal_table():
     row = {
         "network": "goal inputs",
         "arithmetic": "fixed",
-        "distance": {"median": 12.345, "q25": 3.04, "q75": 100.06, "interval": [10.0, 14.5]},
+        "distance": {
+            "median": 12.345,
+            "q25": 3.04,
+            "q75": 100.06,
+            "interval": [10.0, 14.5],
+            "n_effective": 566.4,
+        },
         "within_5": 0.125,
         "within_5_interval": [0.0625, 0.25],
         "closer": 0.875,
@@ -717,7 +727,18 @@ def test_goal_table():
         "start_distance": {"median": 98.76},
         "bound": {"median": 0.0, "within_5": 1.0},
         "rows": [row, {**row, "arithmetic": "float", "network": "1982, one goal"}],
-        "compared": [{"arithmetic": "fixed", "against": "1982, one goal", "sign_test_p": 0.0123}],
+        "compared": [
+            {
+                "arithmetic": "fixed",
+                "against": "1982, one goal",
+                "difference": -3.456,
+                "interval": [-4.5, -2.25],
+                "n": 4096,
+                "n_effective": 812.3,
+                "over_tests": {"interval": [-5.0, -1.0], "lower_in": 4, "clusters": 5},
+                "sign_test_p": 0.0123,
+            }
+        ],
     }
     assert goal.format_table(document) == (
         "the moving goal: 4,096 RND states, 10,000 learning steps (goal moved every 500),\n"
@@ -725,17 +746,23 @@ def test_goal_table():
         "distance to an unseen goal at the start: median 98.8\n"
         "the control, a perfect controller that knows the goal: median 0.0, d<=5 100%\n"
         "in fixed point (16-bit cells):\n"
-        "network              median d     95% interval   d<=5  closer  stopped\n"
-        "goal inputs              12.3   [10.00, 14.50]    12%     88%     100%\n"
+        "network              median d     95% interval  n_eff   d<=5  closer  stopped\n"
+        "goal inputs              12.3   [10.00, 14.50]    566    12%     88%     100%\n"
         "in float64:\n"
-        "network              median d     95% interval   d<=5  closer  stopped\n"
-        "1982, one goal           12.3   [10.00, 14.50]    12%     88%     100%\n"
-        "state by state (paired sign test on each state's mean d): fixed: goal inputs\n"
-        "against 1982, one goal p = 0.012\n"
+        "network              median d     95% interval  n_eff   d<=5  closer  stopped\n"
+        "1982, one goal           12.3   [10.00, 14.50]    566    12%     88%     100%\n"
+        "fixed, goal inputs less 1982, one goal (mean d per state): -3.46 [-4.50, -2.25]\n"
+        "(4,096 states, 812 effective); over the 5 tests [-5.00, -1.00], lower in 4 of\n"
+        "them; sign test p = 0.012\n"
     )
+    old = {**document, "compared": [{"arithmetic": "fixed", "against": "x", "sign_test_p": 0.5}]}
+    assert goal.format_table(old).endswith("\nfixed: goal inputs against x p = 0.5\n")
     wide = goal.format_table(document, wide=True).splitlines()
-    assert wide[5].split() == (
-        "network median d q25 q75 95% interval d<=5 closer stopped d<=5 95% closer 95%".split()
+    assert (
+        wide[5].split()
+        == (
+            "network median d q25 q75 95% interval n_eff d<=5 closer stopped d<=5 95% closer 95%"
+        ).split()
     )
     assert wide[6].endswith("100%    [6%, 25%]  [75%, 100%]")
     assert "    3.0  100.1" in wide[6]

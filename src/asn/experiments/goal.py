@@ -11,7 +11,8 @@ learning with C 100 and STD 200 for `train_steps` steps, in one of three
 ways (the arm is never moved by hand while learning):
 
 - "goal inputs": the network with goal inputs; every `every` steps the goal
-  moves to a new random point of the -100..100 workspace (!GOAL, then EVAL
+  moves to a new random point in -`goal_range`..`goal_range` (40 by
+  default, below; the workspace is -100..100) (!GOAL, then EVAL
   and TRACES, so that the first REINF after a move compares two payoffs of
   the new goal);
 - "1982, moving goal": the 1982 network, blind to the goal, trained the
@@ -35,9 +36,15 @@ of squares in one cell, wraps (181 x 181 = 32,761). The test runs
 in the same steps (:func:`asn.experiments.measures.perfect_bound`), is 0 for
 every test: that controller, one that knows the goal and steps each joint
 towards it, is the positive control. Each network runs in each arithmetic
-of `arithmetic` (both by default), each figure with its 95% bootstrap
-interval over the states, and the networks compared state by state (the
-paired sign test on each state's mean distance).
+of `arithmetic` (both by default), each figure with its 95% interval over
+the states (the median's by the block bootstrap along RND's cycle, each
+share's Clopper-Pearson at the n_effective states), and the networks
+compared state by state: the effect, goal inputs' mean distance less the
+blind network's, with its paired block-bootstrap interval, and the same
+difference bootstrapped over the tests (each test one start and one stream
+of goals: :func:`asn.experiments.measures.cluster_difference`), so a claim
+that holds over the test goals is resampled by test goal; the paired sign
+test's p (which counts the states as independent) beside them.
 """
 
 from __future__ import annotations
@@ -54,7 +61,8 @@ from asn.experiments.common import (
     arithmetics,
     chunks,
     distance,
-    interval,
+    effect_text,
+    effective_text,
     interval_text,
     make_batch,
     merge,
@@ -66,7 +74,15 @@ from asn.experiments.common import (
     summary,
     wrapped,
 )
-from asn.experiments.measures import evidence, paired_sign_test, perfect_bound
+from asn.experiments.measures import (
+    cluster_difference,
+    cluster_interval,
+    evidence,
+    paired_difference,
+    paired_sign_test,
+    perfect_bound,
+    share_evidence,
+)
 
 __all__ = [
     "run",
@@ -235,15 +251,33 @@ def run(
 
 def _compared(cases, merged) -> list[dict]:
     """In each arithmetic, goal inputs against each blind network, state by
-    state (each state's mean distance over its tests): the sign test's p."""
+    state (each state's mean distance over its tests): the effect with its
+    paired block-bootstrap interval, "over_tests" the same difference
+    bootstrapped over the tests, and the sign test's p."""
     out = []
     for a in dict.fromkeys(arithmetic for arithmetic, _ in cases):
         by_name = {name: r for (b, name), r in zip(cases, merged, strict=True) if b == a}
-        seeing = by_name["goal inputs"]["distance"].mean(axis=0)
+        seeing = by_name["goal inputs"]
         for other in NETWORKS[1:]:
-            p = paired_sign_test(seeing, by_name[other]["distance"].mean(axis=0))
-            out.append({"arithmetic": a, "against": other, "sign_test_p": p})
+            blind = by_name[other]
+            mine, theirs = seeing["distance"].mean(axis=0), blind["distance"].mean(axis=0)
+            out.append(
+                {
+                    "arithmetic": a,
+                    "against": other,
+                    **paired_difference(mine, theirs, seeing.get("rnd")),
+                    "over_tests": cluster_difference(
+                        seeing["distance"], blind["distance"], _tests(seeing["distance"])
+                    ),
+                    "sign_test_p": paired_sign_test(mine, theirs),
+                }
+            )
     return out
+
+
+def _tests(d) -> np.ndarray:
+    """Each of the (tests, M) distances labelled by its test."""
+    return np.broadcast_to(np.arange(np.shape(d)[0])[:, None], np.shape(d))
 
 
 def network_config(network: str) -> Config:
@@ -260,13 +294,17 @@ def _row(name: str, result: dict) -> dict:
     within = d <= 5
     closer = d < result["start_distance"]
     rnds = result.get("rnd")
+    near, nearer = share_evidence(within, rnds), share_evidence(closer, rnds)
     return {
         "network": name,
         "distance": summary(d) | evidence(d, rnds),
+        "distance_over_tests": cluster_interval(d, _tests(d), np.median),
         "within_5": float(within.mean()),
-        "within_5_interval": interval(within, np.mean, rnds),
+        "within_5_interval": near["interval"],
+        "within_5_n_effective": near["n_effective"],
         "closer": float(closer.mean()),
-        "closer_interval": interval(closer, np.mean, rnds),
+        "closer_interval": nearer["interval"],
+        "closer_n_effective": nearer["n_effective"],
         "frozen": outcomes(result["period"]),
     }
 
@@ -313,7 +351,7 @@ SHARE_COLUMNS = f"{'d<=5 95%':>13}{'closer 95%':>13}"
 
 
 def _header(wide: bool) -> str:
-    shares = f"{'95% interval':>17}{'d<=5':>7}{'closer':>8}{'stopped':>9}"
+    shares = f"{'95% interval':>17}{'n_eff':>7}{'d<=5':>7}{'closer':>8}{'stopped':>9}"
     if wide:
         return f"{'network':<20}{'median d':>9}" + WIDE_COLUMNS + shares + SHARE_COLUMNS
     return f"{'network':<20}{'median d':>9}" + shares
@@ -325,7 +363,7 @@ def _line(row: dict, wide: bool) -> str:
     if wide:
         line += f"{d['q25']:>7.1f}{d['q75']:>7.1f}"
     if "interval" in d:
-        line += f" {interval_text(*d['interval']):>16}"
+        line += f" {interval_text(*d['interval']):>16}{effective_text(d):>7}"
     line += f"{row['within_5']:>7.0%}{row['closer']:>8.0%}{row['frozen']['stopped']:>9.0%}"
     if wide and "within_5_interval" in row:
         line += f"{_shares(row['within_5_interval']):>13}{_shares(row['closer_interval']):>13}"
@@ -339,11 +377,20 @@ def _shares(pair) -> str:
 def _compared_lines(compared: list[dict]) -> str:
     if not compared:
         return ""
-    told = "; ".join(
-        f"{c['arithmetic']}: goal inputs against {c['against']} {p_text(c['sign_test_p'])}"
-        for c in compared
+    return "".join(wrapped(_compared_text(c)) for c in compared)
+
+
+def _compared_text(c: dict) -> str:
+    """One comparison: the effect first, then over the tests, then p."""
+    if "difference" not in c:
+        return f"{c['arithmetic']}: goal inputs against {c['against']} {p_text(c['sign_test_p'])}"
+    tests = c["over_tests"]
+    return (
+        f"{c['arithmetic']}, goal inputs less {c['against']} (mean d per state): "
+        f"{effect_text(c)}; over the {tests['clusters']} tests "
+        f"{interval_text(*tests['interval'])}, lower in {tests['lower_in']} of them; "
+        f"sign test {p_text(c['sign_test_p'])}"
     )
-    return wrapped("state by state (paired sign test on each state's mean d): " + told)
 
 
 COUNT = 4096  # a sample: all 65,536 take well over a minute on two cores
