@@ -34,11 +34,20 @@ def test_the_command_prints_one_row_per_condition_and_a_rerun_agrees(capsys):
     status, first, err = _run(["--arithmetic", "fixed"], capsys)
     assert status == 0 and err == ""
     lines = first.splitlines()
-    assert len(lines) == 2 + len(critic.CONDITIONS) + 1 + 3
+    conditions = len(critic.CONDITIONS)
+    # title, header, the rows, the bound; the paired table (title, header, a row
+    # per condition but the baseline); the legend
+    assert len(lines) == 2 + conditions + 1 + 2 + conditions - 1 + 3
     assert "3 RND states, fixed" in lines[0]
-    rows = lines[2 : 2 + len(critic.CONDITIONS)]
+    rows = lines[2 : 2 + conditions]
     assert [line[: critic.NAME].rstrip() for line in rows] == list(critic.CONDITIONS)
-    assert lines[2 + len(critic.CONDITIONS)].startswith("perfect controller (bound)")
+    assert lines[2 + conditions].startswith("perfect controller (bound)")
+    assert lines[1].split()[-4:] == ["CI", "n_eff", "frozen", "d", "95%", "CI"][-4:]
+    paired = lines[3 + conditions : 3 + 2 * conditions + 1]
+    assert paired[0] == "mean d@40 less 'every 10's on the same states (paired):"
+    assert paired[1].split() == ["condition", "effect", "95%", "CI", "n_eff", "sign", "p"]
+    named = [line[: critic.NAME].rstrip() for line in paired[2:]]
+    assert named == [name for name in critic.CONDITIONS if name != critic.BASELINE]
     assert "(not built" not in first
     _, again, _ = _run(["--arithmetic", "fixed"], capsys)
     assert again == first
@@ -84,6 +93,8 @@ def test_the_json_holds_rows_intervals_tests_and_the_bound(tmp_path, capsys):
         low, high = row["interval"]["frozen_distance"]
         assert low <= row["frozen_distance"]["median"] <= high
         assert ("p_vs_baseline" in row) == (row["condition"] != critic.BASELINE)
+        assert ("vs_baseline" in row) == (row["condition"] != critic.BASELINE)
+        assert row["distance"]["40"]["n"] == 3 and 1 <= row["distance"]["40"]["n_effective"] <= 3
     assert set(document["curves"]) == {f"{n}, {k}" for n in names for k in ("fixed", "float")}
     assert all(len(c["median"]) == 4 for c in document["curves"].values())  # 40 steps / 10
     assert (document["every"], document["goal_radius"], document["trace"]) == (10, 5, 90)

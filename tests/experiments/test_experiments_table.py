@@ -673,7 +673,6 @@ def test_goal_row_by_hand():
         "start_distance": np.array([[2.0, 5.0], [5.0, 20.0]]),
         "period": np.array([[1, 2], [0, 1]]),
     }
-    d = result["distance"]
     assert goal._row("x", result) == {
         "network": "x",
         "distance": {

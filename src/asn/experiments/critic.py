@@ -47,13 +47,14 @@ from asn.core.config import ARITHMETICS, Config
 from asn.experiments import Experiment
 from asn.experiments.common import (
     curve_summary,
+    effective_text,
     figure_table,
     interval,
     session_summary,
     sessions,
     states,
 )
-from asn.experiments.measures import paired_sign_test, perfect_bound
+from asn.experiments.measures import paired_difference, paired_sign_test, perfect_bound
 
 __all__ = [
     "run",
@@ -166,6 +167,7 @@ def _row(name: str, kind: str, by_name: dict) -> dict:
     }
     baseline = by_name[(BASELINE, kind)]
     if name != BASELINE and baseline is not None:
+        row["vs_baseline"] = paired_difference(last, baseline["distance"][-1], rnds)
         row["p_vs_baseline"] = paired_sign_test(last, baseline["distance"][-1])
     return row
 
@@ -192,7 +194,7 @@ def format_table(document: dict, wide: bool = False) -> str:
 
 
 NAME = 29
-HEAD = f"{'condition':<{NAME}}{'d@2000':>7}{'95% CI':>15}{'frozen d':>9}{'95% CI':>15}{'p':>5}"
+HEAD = f"{'condition':<{NAME}}{'d@2000':>7}{'95% CI':>15}{'n_eff':>6}{'frozen d':>9}{'95% CI':>14}"
 
 
 def _interval_table(document: dict, rows: list[dict], title: str) -> str:
@@ -202,10 +204,10 @@ def _interval_table(document: dict, rows: list[dict], title: str) -> str:
         lines.append(_interval_line(row, last))
     b = document["bound"]
     lines.append(
-        f"{'perfect controller (bound)':<{NAME}}{b['distance'][last]:>7.2f}{'':>15}"
+        f"{'perfect controller (bound)':<{NAME}}{b['distance'][last]:>7.2f}{'':>21}"
         f"{b['frozen_distance']:>9.2f}"
     )
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n" + _against_lines(document, rows, last)
 
 
 def _interval_line(row: dict, last: str) -> str:
@@ -213,12 +215,37 @@ def _interval_line(row: dict, last: str) -> str:
     if not row.get("built"):
         return name + "(not built in this version)"
     d, frozen = row["distance"][last]["median"], row["frozen_distance"]["median"]
-    p = row.get("p_vs_baseline")
-    shown = f"{p:>5.2f}" if p is not None and p >= 0.01 else ("<.01" if p is not None else "-")
     return (
         f"{name}{_figure(d)}{_interval(row['interval']['distance'])}"
-        f"{_figure(frozen, 9)}{_interval(row['interval']['frozen_distance'])}{shown:>5}"
+        f"{effective_text(row['distance'][last]):>6}"
+        f"{_figure(frozen, 9)}{_interval(row['interval']['frozen_distance'], 14)}"
     )
+
+
+def _against_lines(document: dict, rows: list[dict], last: str) -> str:
+    """Each condition's d@last against the baseline's on the same states:
+    the paired difference of the means, its block-bootstrap interval, the
+    states that count as independent and the sign test's p."""
+    against = [row for row in rows if "vs_baseline" in row]
+    if not against:
+        return ""
+    lines = [
+        f"mean d@{last} less '{document['baseline']}'s on the same states (paired):",
+        f"{'condition':<{NAME}}{'effect':>8}{'95% CI':>18}{'n_eff':>6}{'sign p':>8}",
+    ]
+    for row in against:
+        effect = row["vs_baseline"]
+        low, high = effect["interval"]
+        lines.append(
+            f"{row['condition']:<{NAME}}{effect['difference']:>+8.2f}"
+            f"{f'[{low:.2f}, {high:.2f}]':>18}{effective_text(effect):>6}"
+            f"{_p(row['p_vs_baseline']):>8}"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def _p(p: float) -> str:
+    return f"{p:.2f}" if p >= 0.01 else "<.01"
 
 
 def _figure(value: float, width: int = 7) -> str:
@@ -226,21 +253,21 @@ def _figure(value: float, width: int = 7) -> str:
     return f"{value:>{width}.2f}" if value < 1000 else f"{value:>{width}.0f}"
 
 
-def _interval(pair) -> str:
-    """An interval in 15 columns: one decimal, or none past 1,000."""
+def _interval(pair, width: int = 15) -> str:
+    """An interval in `width` columns: one decimal, or none past 1,000."""
     low, high = pair
     if high >= 1000:
-        return f"{f'[{low:.0f}, {high:.0f}]':>15}"
-    return f"{f'[{low:.1f}, {high:.1f}]':>15}"
+        return f"{f'[{low:.0f}, {high:.0f}]':>{width}}"
+    return f"{f'[{low:.1f}, {high:.1f}]':>{width}}"
 
 
 def _legend(document: dict) -> str:
     session = document["session"]
     return (
         f"medians over the states (frozen: {len(session['frozen_starts'])} runs of "
-        f"{session['frozen_steps']} steps each); CI: 95% bootstrap\n"
-        f"over the states; p: paired sign test of d against '{document['baseline']}', "
-        "same states;\npayoff: section 4's critic; ACE: BSA83's; tr: traces\n"
+        f"{session['frozen_steps']} steps each); CI: 95% moving-block\n"
+        "bootstrap along RND's cycle; n_eff: the states that count as independent;\n"
+        "payoff: section 4's critic; ACE: BSA83's; tr: traces\n"
     )
 
 
