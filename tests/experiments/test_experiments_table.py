@@ -807,7 +807,13 @@ def test_actuator_table():
             {"actuator": "velocity (=inc)", "arithmetic": "float", **_short_row()},
         ],
         "differences": {
-            "increment": {"differ": True},
+            "increment": {
+                "differ": True,
+                "difference": 1.2,
+                "interval": [0.8, 1.6],
+                "n": 16384,
+                "n_effective": 512,
+            },
             "velocity": {"differ": False},
         },
     }
@@ -823,7 +829,8 @@ def test_actuator_table():
         "mode            " + SHORT_HEADER + "\n"
         "velocity (=inc) " + SHORT_ROW + "\n"
         "fixed against float, frozen d: differ for increment; no difference measured for\n"
-        "velocity\n"
+        "velocity; fixed - float, mean frozen d per state: increment +1.20 [0.80, 1.60]\n"
+        "(16,384 states, 512 effective)\n"
     )
     wide = actuator.format_table(document, wide=True).splitlines()
     assert wide[3] == "mode            " + HEADER + WIDE_TAIL
@@ -920,6 +927,23 @@ def test_arithmetic_table():
         "state by state after 2,000 steps: float closer 50%, farther 25%, level 25%;\n"
         "median difference -0.12\n"
     )
+    # the share closer with its exact interval, the frozen effect after
+    paired["float_closer_interval"] = [0.4567, 0.5432]
+    paired["frozen"] = {**paired["learned"], "difference": 0.5, "interval": [0.25, 0.75]}
+    assert arithmetic.format_table(document) == table + (
+        "float - fixed, mean d@2000: -0.20 [-0.30, -0.10] (16,384 states, 566 effective);\n"
+        "state by state after 2,000 steps: float closer 50% [46%, 54%], farther 25%,\n"
+        "level 25%; median difference -0.12; fixed - float, mean frozen d: +0.50 [0.25,\n"
+        "0.75] (16,384 states, 566 effective)\n"
+    )
+
+
+def test_arithmetic_paired_gives_the_share_closer_an_exact_interval():
+    fixed = {"distance": np.array([[9.0, 9, 9, 9]]), "frozen_distance": np.ones((1, 4))}
+    floating = {"distance": np.array([[1.0, 1, 1, 10]]), "frozen_distance": np.ones((1, 4))}
+    got = arithmetic.paired(fixed, floating)
+    assert got["float_closer"] == 0.75 and got["float_closer_n_effective"] == 4.0
+    assert got["float_closer_interval"] == pytest.approx(list(share_interval(3, 4)))
 
 
 def test_goal_progress_counts_every_network_s_machine_steps():

@@ -24,6 +24,7 @@ from asn.experiments.common import (
     arithmetic_difference,
     arithmetics,
     curve_summary,
+    effect_text,
     figure_table,
     in_arithmetics,
     session_summary,
@@ -131,14 +132,19 @@ def control_line(figures: dict) -> str:
 
 
 def differences_line(differences: dict) -> str:
-    """Which rows' frozen distances differ between fixed point and float
-    (a paired sign test over the states at p < 0.05, or intervals apart)."""
+    """Fixed point against float per mode: the paired difference of each
+    state's mean frozen distance (fixed - float) with its block-bootstrap
+    interval, and which modes differ (the interval excludes 0)."""
     if not differences:
         return ""
     apart = [name for name, d in differences.items() if d["differ"]]
     level = [name for name, d in differences.items() if not d["differ"]]
     told = f"fixed against float, frozen d: differ for {', '.join(apart) or 'none'}"
-    return wrapped(told + (f"; no difference measured for {', '.join(level)}" if level else ""))
+    told += f"; no difference measured for {', '.join(level)}" if level else ""
+    effects = [f"{name} {effect_text(d)}" for name, d in differences.items() if "difference" in d]
+    if effects:
+        told += "; fixed - float, mean frozen d per state: " + "; ".join(effects)
+    return wrapped(told)
 
 
 COUNT = 16384  # a sample: all 65,536 take well over a minute on two cores

@@ -28,7 +28,7 @@ from asn.experiments.common import (
     summary,
     wrapped,
 )
-from asn.experiments.measures import paired_difference, paired_sign_test
+from asn.experiments.measures import paired_difference, paired_sign_test, share_evidence
 
 __all__ = ["run", "format_table", "CURVE_EVERY", "SESSION"]
 
@@ -61,13 +61,17 @@ def run(count=None, *, arithmetic: str = "both", **job) -> dict:
 
 def paired(fixed: dict, floating: dict) -> dict:
     """State by state: float's distance after learning minus fixed's, and
-    the shares of states where float ends closer, farther or level."""
+    the shares of states where float ends closer (with its Clopper-Pearson
+    interval at the n_effective states), farther or level."""
     d = floating["distance"][-1] - fixed["distance"][-1]
     learned_p = paired_sign_test(floating["distance"][-1], fixed["distance"][-1])
     frozen = (floating["frozen_distance"] - fixed["frozen_distance"]).mean(axis=0)
+    closer = share_evidence(d < 0, fixed.get("rnd"))
     return {
         "learned_difference": summary(d),
         "float_closer": float((d < 0).mean()),
+        "float_closer_interval": closer["interval"],
+        "float_closer_n_effective": closer["n_effective"],
         "float_farther": float((d > 0).mean()),
         "level": float((d == 0).mean()),
         "frozen_difference": summary(frozen),
@@ -93,13 +97,22 @@ def format_table(document: dict, wide: bool = False) -> str:
     lead = "" if effect is None else f"float - fixed, mean d@{steps[-1]}: {effect_text(effect)}; "
     told = lead + (
         f"state by state after {steps[-1]:,} steps: float closer "
-        f"{p['float_closer']:.0%}, farther {p['float_farther']:.0%}, level "
+        f"{p['float_closer']:.0%}{_share_interval(p)}, farther {p['float_farther']:.0%}, level "
         f"{p['level']:.0%}; median difference "
         f"{p['learned_difference']['median']:+.2f}"
     )
     if "learned_sign_test_p" in p:
         told += f" (paired sign test {p_text(p['learned_sign_test_p'])})"
+    frozen = p.get("frozen")
+    if frozen is not None and "difference" in frozen:
+        told += f"; fixed - float, mean frozen d: {effect_text(frozen)}"
     return table + wrapped(told)
+
+
+def _share_interval(paired: dict) -> str:
+    """The share closer's exact interval, where the document has it."""
+    found = paired.get("float_closer_interval")
+    return "" if found is None else " [{:.0%}, {:.0%}]".format(*found)
 
 
 COUNT = 16384  # a sample: all 65,536 take well over a minute on two cores
