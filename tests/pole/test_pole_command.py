@@ -8,6 +8,7 @@ import pytest
 
 from asn.commands import experiment as experiment_command
 from asn.experiments import pole as ex
+from asn.experiments.measures import share_interval
 from asn.pole import kernel as pole_kernel
 from asn.pole import runs as pole_runs
 
@@ -78,17 +79,42 @@ def test_the_tables_fit_80_columns_and_quote_the_paper(capsys):
     assert "500 000 time steps" in flat
     assert 'p. 844, the text (not in Fig. 4): "We simulated the control problem' in flat
     assert 'p. 843: "Almost all runs of the ASE/ACE system' in flat
-    alone = flat.split('shown by the boxes system."; here ')[1]
-    assert alone.startswith("float peak bin ") and " fixed peak bin " in alone
+    # 3 runs of 6 trials under a 300-step cap: the paper's statements, no figures beside
+    assert "beside ours: not comparable, 3 runs of 6 trials, run cap 300;" in flat
+    assert "; here " not in flat
     # the figure's readings are ours, not the paper's words: never in quotes
     assert "p. 843, Fig. 4, as we read it: the ASE/ACE mean of 10 runs" in flat
     assert "as we read it: the boxes system's mean ends near the 7,000 tick" in flat
     assert "scored as BSA83 score: a run ends after 300 steps in all" in flat
     assert "perfect" in out and "trial of 300" in out
-    paired = out.split("paired over the same seeds (each run's mean scored trial; sign test):\n")[1]
-    first = paired.splitlines()[0]
+    head = "float against fixed unpaired (they share no noise):\n"
+    first = out.split(head)[1].splitlines()[0]
     assert first.startswith("  ase-ace float vs ase float: longer in ")
     assert "of 3 runs (p = " in first
+    unpaired = " ".join(out.split(head)[1].split())
+    assert "ase-ace float less ase-ace fixed: " in unpaired and "Mann-Whitney p = " in unpaired
+
+
+@pytest.mark.parametrize(
+    "runs, trials, cap, shown",
+    [
+        (10, 100, 500_000, True),
+        (30, 100, 500_000, True),
+        (2, 100, 500_000, False),
+        (10, 20, 500_000, False),
+        (10, 100, 10_000, False),
+    ],
+)
+def test_only_figures_at_the_paper_s_sizes_stand_beside_it(capsys, runs, trials, cap, shown):
+    document = _json(capsys, TINY + ["--count", "3"])
+    document["runs"], document["trials"] = runs, trials
+    document["tasks"]["bsa83"]["cap"] = cap
+    assert ex.comparable(document, document["tasks"]["bsa83"]) is shown
+    flat = " ".join(ex.format_table(document).split())
+    assert ("not comparable" in flat) is not shown
+    if shown:
+        alone = flat.split('shown by the boxes system."; here ')[1]
+        assert alone.startswith("float peak bin ") and " fixed peak bin " in alone
 
 
 def test_the_table_s_figures_are_the_json_s(capsys):
@@ -99,7 +125,11 @@ def test_the_table_s_figures_are_the_json_s(capsys):
     peak = row["run_cap"]["peak_bin"]
     assert f"{peak['value']:,.0f} ({peak['interval'][0]:,.0f}-" in line
     cut = row["run_cap"]["cut_by_cap"]
-    assert f"{round(cut['value'] * 3)}/3 ({cut['interval'][0]:.2f}-" in line
+    low, high = cut["interval"]
+    assert f"{round(cut['value'] * 3)}/3 [{low:.2f}, {high:.2f}]" in line
+    # the share's interval is exact: Clopper-Pearson at the 3 runs
+    assert [low, high] == pytest.approx(list(share_interval(round(cut["value"] * 3), 3)))
+    assert line.endswith(f"{row['independence']['n_effective']:.0f}")
 
 
 def test_the_bsa83_panel_is_on_a_log_axis_with_whole_trials(capsys):
@@ -138,7 +168,9 @@ def test_without_the_kernel_the_numpy_lanes_run(monkeypatch):
     expected = pole_runs.run_batch("ase-ace", [0, 1], 8, 400)
     monkeypatch.setattr(pole_kernel, "load", lambda: None)
     finished = []
-    assert (pole_runs.run("ase-ace", [0, 1], 8, 400, done=lambda: finished.append(1)) == expected).all()
+    assert (
+        pole_runs.run("ase-ace", [0, 1], 8, 400, done=lambda: finished.append(1)) == expected
+    ).all()
     assert finished == [1, 1]
     with pytest.raises(ex.ExperimentError, match="compiled pole kernel is not built"):
         pole_kernel.run_compiled("ase-ace", [0], 8, 400)
@@ -179,4 +211,4 @@ def test_the_gym_table_says_how_its_trials_end(capsys):
     ]
     head = lines.index("perfect              500") + 2
     assert lines[head].endswith("runs with a trial of 500 (95%)")
-    assert lines[head + 1].startswith("ase-ace float") and lines[head + 1].endswith(")")
+    assert lines[head + 1].startswith("ase-ace float") and lines[head + 1].endswith("]")

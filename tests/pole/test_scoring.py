@@ -197,15 +197,29 @@ def test_comparisons_pair_runs_over_the_same_seeds():
         _row("ase", "fixed", [10, 10, 10, 100]),
         _row("q", "float", [1, 1, 1, 1]),
     ]
-    got = [
-        (c["first"], c["second"], c["first_longer"], c["second_longer"]) for c in ex.compare(rows)
-    ]
-    assert got == [
+    found = ex.compare(rows)
+    paired = [(c["first"], c["second"], c["first_longer"], c["second_longer"]) for c in found[:2]]
+    assert paired == [
         (["ase-ace", "fixed"], ["ase", "fixed"], 3, 1),
         (["ase-ace", "float"], ["q", "float"], 4, 0),
-        (["ase-ace", "float"], ["ase-ace", "fixed"], 2, 1),
     ]
-    assert [c["p"] for c in ex.compare(rows)] == [0.625, 0.125, 1.0]
+    assert [c["p"] for c in found[:2]] == [0.625, 0.125]
+    assert [c["paired"] for c in found] == [True, True, False]
+
+
+def test_float_against_fixed_is_unpaired():
+    # the same numbers in another order: a paired test would see differences, none is there
+    rows = [_row("ase-ace", "float", [50, 60, 70, 80]), _row("ase-ace", "fixed", [80, 50, 70, 60])]
+    (c,) = ex.compare(rows)
+    assert (c["first"], c["second"], c["paired"]) == (
+        ["ase-ace", "float"],
+        ["ase-ace", "fixed"],
+        False,
+    )
+    assert c["difference"] == 0.0 and not c["differ"] and c["mann_whitney_p"] == 1.0
+    assert "first_longer" not in c and c["n"] == [4, 4]
+    far = ex.compare([_row("ase-ace", "float", [500] * 8), _row("ase-ace", "fixed", [5] * 8)])[0]
+    assert far["difference"] == 495.0 and far["differ"] and far["mann_whitney_p"] < 0.001
 
 
 def test_a_baseline_without_its_arithmetic_s_critic_is_set_against_the_other():

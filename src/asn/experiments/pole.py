@@ -28,6 +28,21 @@ Gymnasium's ``CartPole-v1`` through ``env.step`` (the optional extra
 ``asn[gym]``), one environment a lane; :func:`experiment` runs the tasks
 asked for, ``bsa83`` and ``gym``; :func:`format_table` prints them in 80
 columns.
+
+What is independent. A float run draws from a generator of its own, so
+float runs are independent.  A fixed-point run draws the listing's one
+generator, 8 draws a step: its noise repeats every 8,192 steps and the
+fixed runs are phases of that one cycle, RND = seed + k at its own place on
+it.  Each fixed row says so (:func:`independence`): the closest two runs'
+phases in steps, and n_effective measured from the runs' outcomes in cycle
+order (:func:`asn.experiments.measures.dependence`); the seeds are kept as
+they are, so the figures are BSA83's runs as the listing's generator gives
+them.  Float against fixed pairs runs that share nothing, so it is
+compared unpaired (:func:`asn.experiments.measures.unpaired_difference`:
+the bootstrap of the difference of means, and Mann-Whitney); ASE with ACE
+against ASE alone in one arithmetic stays paired over the same seeds.
+Shares of runs have exact (Clopper-Pearson) intervals; each bin of the
+curve says how much of it is padding (cut runs' steps never run).
 """
 
 from __future__ import annotations
@@ -37,8 +52,16 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from asn.census.states import cycle_position
 from asn.experiments import Experiment
-from asn.experiments.measures import bootstrap_interval, paired_sign_test, share
+from asn.experiments.measures import (
+    bootstrap_interval,
+    dependence,
+    paired_sign_test,
+    share,
+    share_interval,
+    unpaired_difference,
+)
 from asn.pole import scoring
 from asn.pole.agents import ARITHMETICS, CAP, FIXED_LEARNERS, LEARNERS, check
 from asn.pole.agents import PoleError as ExperimentError
@@ -182,7 +205,8 @@ def _task(task, plan, seeds, trials, cap, workers, tell) -> dict:
             lengths = _run_gym(learner, seeds, trials, arithmetic)
             tell(len(seeds))
         row = {"learner": learner, "arithmetic": arithmetic}
-        rows.append(row | summarise(lengths, task_cap, run_cap=bsa83))
+        row |= summarise(lengths, task_cap, run_cap=bsa83)
+        rows.append(row | {"independence": independence(row, seeds, learner, arithmetic)})
     perfect = np.full((len(seeds), trials), task_cap, dtype=np.int64)
     return {
         "cap": task_cap,
@@ -190,6 +214,32 @@ def _task(task, plan, seeds, trials, cap, workers, tell) -> dict:
         "conditions": rows,
         "perfect": summarise(perfect, task_cap, run_cap=bsa83, intervals=False),
         "comparisons": compare(rows),
+    }
+
+
+FIXED_PERIOD = 65536 // 8
+"""Steps after which a fixed-point run's noise repeats: RND's 65,536 draws, 8 a step."""
+
+
+def independence(summary: dict, seeds: Sequence[int], learner: str, arithmetic: str) -> dict:
+    """How many of a condition's runs are independent: "n" (runs) and
+    "n_effective"; a float run's generator is its own (n_effective = n),
+    a fixed-point run's noise a phase of the listing's one 8,192-step
+    cycle: "closest_steps" is the smallest gap between two runs' phases,
+    in steps, and n_effective is measured from each run's mean scored
+    trial in cycle order (:func:`asn.experiments.measures.dependence`)."""
+    n = len(seeds)
+    if arithmetic != "fixed" or learner not in FIXED_LEARNERS:
+        return {"n": n, "n_effective": float(n), "noise": "a generator per run"}
+    rnds = np.asarray(seeds, dtype=np.int64) % 65536
+    phases = np.sort(cycle_position(rnds))
+    gaps = np.diff(np.append(phases, phases[0] + 65536)) if n > 1 else np.array([65536])
+    found = dependence(scored(summary).mean(axis=1), rnds)
+    return {
+        "n": n,
+        "n_effective": round(found.n_effective, 1),
+        "noise": f"phases of one {FIXED_PERIOD:,}-step cycle",
+        "closest_steps": int(gaps.min()) // 8,
     }
 
 
@@ -218,11 +268,19 @@ def compare(rows: Sequence[dict]) -> list[dict]:
 
 
 def _compare(first: dict, second: dict) -> dict:
+    """Paired over the seeds within an arithmetic; unpaired across the two
+    (float and fixed runs of a seed share no noise)."""
     a = scored(first).mean(axis=1)
     b = scored(second).mean(axis=1)
-    return {
+    named = {
         "first": [first["learner"], first["arithmetic"]],
         "second": [second["learner"], second["arithmetic"]],
+    }
+    if first["arithmetic"] != second["arithmetic"]:
+        return {**named, "paired": False, **unpaired_difference(a, b)}
+    return {
+        **named,
+        "paired": True,
         "first_longer": int(np.count_nonzero(a > b)),
         "second_longer": int(np.count_nonzero(a < b)),
         "p": paired_sign_test(a, b),
@@ -239,7 +297,7 @@ def summarise(lengths: np.ndarray, cap: int, run_cap: bool = True, intervals: bo
         "mean": lengths.mean(axis=0).tolist(),
         "total_steps": int(lengths.sum()),
         "trial_reaching_cap": reached,
-        "reached_cap": _statistic([t is not None for t in reached], share, intervals),
+        "reached_cap": _share_of([t is not None for t in reached], intervals),
     }
     if not run_cap:
         summary["bins"] = scoring.bins(lengths).mean(axis=0).tolist()
@@ -252,11 +310,50 @@ def summarise(lengths: np.ndarray, cap: int, run_cap: bool = True, intervals: bo
         "lengths": capped.tolist(),
         "interrupted_in_trial": interrupted,
         "bins": per_run.mean(axis=0).tolist(),
-        "cut_by_cap": _statistic([t is not None for t in interrupted], share, intervals),
+        "padded_share": padded_share(lengths, capped, cap).tolist(),
+        "cut_by_cap": _share_of([t is not None for t in interrupted], intervals),
         "peak_bin": _statistic(per_run, _peak, intervals),
         "last_bin": _statistic(per_run[:, -1], np.mean, intervals),
     }
     return summary
+
+
+def ran(lengths, trials: int, cap: int) -> np.ndarray:
+    """The steps each trial ran before the run cap (runs, trials): a trial's
+    length while the run's total stays under `cap`, the steps left at the
+    one the cap cuts, 0 after (and 0 for trials never simulated).
+
+    >>> ran([[3, 4, 5]], 4, 9).tolist()
+    [[3, 4, 2, 0]]
+    """
+    rows = np.zeros((len(lengths), trials), dtype=np.int64)
+    for k, row in enumerate(lengths):
+        simulated = np.asarray(row, dtype=np.int64)[:trials]
+        before = np.concatenate([[0], np.cumsum(simulated)[:-1]])
+        rows[k, : simulated.size] = np.minimum(simulated, np.maximum(0, cap - before))
+    return rows
+
+
+def padded_share(lengths, capped, cap: int) -> np.ndarray:
+    """Per bin of the mean curve, the share of its steps that is padding:
+    1 - (steps run) / (steps scored), over all runs (0 for a bin of none).
+
+    >>> padded_share([[3, 4, 5]], [[3, 4, 4, 4]], 9).tolist()  # bins of 5: one
+    [0.4]
+    """
+    scored_steps = scoring.bins(capped).sum(axis=0)
+    run_steps = scoring.bins(ran(lengths, np.shape(capped)[1], cap)).sum(axis=0)
+    safe = np.where(scored_steps > 0, scored_steps, 1)
+    return np.where(scored_steps > 0, 1.0 - run_steps / safe, 0.0)
+
+
+def _share_of(flags, intervals: bool) -> dict:
+    """A share of runs and its exact (Clopper-Pearson) 95% interval."""
+    flags = np.asarray(flags, dtype=bool)
+    figure: dict = {"value": share(flags)}
+    if intervals:
+        figure["interval"] = list(share_interval(int(flags.sum()), max(1, flags.size)))
+    return figure
 
 
 def _peak(per_run: np.ndarray) -> float:
@@ -361,12 +458,27 @@ def _curves(result: dict, task: str, block: dict) -> list[str]:
     rows.append(("perfect", curve_of(block["perfect"])))
     for name, curve in rows:
         lines.append(f"{name:<15}" + "".join(f"{curve[m]:>9,.0f}" for m in marks))
+    return lines + _padding(block, marks)
+
+
+def _padding(block: dict, marks: list[int]) -> list[str]:
+    """Each bin's padded share, for the conditions with cut runs."""
+    padded = [
+        (label(r), r["run_cap"]["padded_share"])
+        for r in block["conditions"]
+        if "run_cap" in r and any(r["run_cap"].get("padded_share", []))
+    ]
+    if not padded:
+        return []
+    lines = ["share of each bin that is padding (steps the run cap left unrun):"]
+    for name, shares in padded:
+        lines.append(f"{name:<15}" + "".join(f"{shares[m]:>9.0%}" for m in marks))
     return lines
 
 
 def _share(figure: dict, runs: int) -> str:
     low, high = figure["interval"]
-    return f"{round(figure['value'] * runs)}/{runs} ({low:.2f}-{high:.2f})"
+    return f"{round(figure['value'] * runs)}/{runs} [{low:.2f}, {high:.2f}]"
 
 
 def _steps(figure: dict) -> str:
@@ -383,28 +495,61 @@ def _headline(result: dict, block: dict) -> list[str]:
             lines.append(f"{label(row):<15}{_share(row['reached_cap'], runs):>30}")
         return lines
     lines = [
-        "95% bootstrap intervals over runs; cut: runs the run cap ended before the",
-        f"last trial; trial of {cap}: runs in which one trial lasted {cap} steps",
-        f"{'condition':<15}{'peak bin':>25}{'cut':>19}{'trial of ' + cap:>19}",
+        "peak bin: 95% bootstrap over runs; shares: exact 95% (Clopper-Pearson); cut:",
+        f"runs the run cap ended before the last trial; trial of {cap}: runs in which",
+        f"one trial lasted {cap} steps; n_eff: runs that count as independent",
+        f"{'condition':<15}{'peak bin':>23}{'cut':>17}{'trial of ' + cap:>17}{'n_eff':>6}",
     ]
     for row in block["conditions"]:
         scores = row["run_cap"]
         lines.append(
-            f"{label(row):<15}{_steps(scores['peak_bin']):>25}"
-            f"{_share(scores['cut_by_cap'], runs):>19}{_share(row['reached_cap'], runs):>19}"
+            f"{label(row):<15}{_steps(scores['peak_bin']):>23}"
+            f"{_share(scores['cut_by_cap'], runs):>17}{_share(row['reached_cap'], runs):>17}"
+            f"{_effective(row):>6}"
         )
-    return lines
+    return lines + _phases(block)
+
+
+def _effective(row: dict) -> str:
+    found = row.get("independence", {}).get("n_effective")
+    return "-" if found is None else f"{found:.0f}"
+
+
+def _phases(block: dict) -> list[str]:
+    """What the fixed rows' runs share: one noise cycle, and how close their phases are."""
+    fixed = [r for r in block["conditions"] if "closest_steps" in r.get("independence", {})]
+    if not fixed:
+        return []
+    told = ", ".join(
+        f"{label(r)} closest {r['independence']['closest_steps']:,} steps apart" for r in fixed
+    )
+    return textwrap.wrap(
+        f"fixed-point runs are phases of the listing's one {FIXED_PERIOD:,}-step noise "
+        f"cycle (RND = seed + k), not independent draws: {told}; float runs each have "
+        "a generator of their own",
+        WIDTH,
+    )
 
 
 def _comparisons(result: dict, block: dict) -> list[str]:
     """The paired sign tests, one line each."""
-    lines = ["paired over the same seeds (each run's mean scored trial; sign test):"]
+    lines = ["each run's mean scored trial; within an arithmetic paired over the same"]
+    lines.append("seeds (sign test), float against fixed unpaired (they share no noise):")
     for c in block["comparisons"]:
         first, second = " ".join(c["first"]), " ".join(c["second"])
-        lines.append(
-            f"  {first} vs {second}: longer in {c['first_longer']}, shorter in "
-            f"{c['second_longer']} of {result['runs']} runs (p = {c['p']:.2g})"
-        )
+        if c.get("paired", True):
+            text = (
+                f"{first} vs {second}: longer in {c['first_longer']}, shorter in "
+                f"{c['second_longer']} of {result['runs']} runs (p = {c['p']:.2g})"
+            )
+        else:
+            low, high = c["interval"]
+            text = (
+                f"{first} less {second}: {c['difference']:+,.0f} steps "
+                f"[{low:+,.0f}, {high:+,.0f}] (unpaired bootstrap; Mann-Whitney "
+                f"p = {c['mann_whitney_p']:.2g})"
+            )
+        lines += textwrap.wrap(text, WIDTH, initial_indent="  ", subsequent_indent="    ")
     return lines
 
 
@@ -416,17 +561,38 @@ def _paper(result: dict, block: dict) -> list[str]:
         "ase-ace peak": lambda r: _steps(r["run_cap"]["peak_bin"]),
         "ase alone": lambda r: "peak bin " + _steps(r["run_cap"]["peak_bin"]),
     }
-    lines = ["BSA83 (10 runs each) beside ours:"]
+    sized = comparable(result, block)
+    if sized:
+        lines = ["BSA83 (10 runs each) beside ours:"]
+    else:
+        lines = textwrap.wrap(
+            f"BSA83 (10 runs of {scoring.TRIALS} trials, run cap {CAP:,}) beside ours: "
+            f"not comparable, {result['runs']} runs of {result['trials']} trials, run "
+            f"cap {block['cap']:,}; the paper's statements only:",
+            WIDTH,
+        )
     for claim in result["paper"]:
         said = f'"{claim["text"]}"' if claim["quoted"] else claim["text"]
         text = f"{claim['where']}: {said}"
         learner = "ase" if claim["claim"] == "ase alone" else "ase-ace"
         measure = ours.get(claim["claim"])
         here = [f"{a} {measure(r)}" for (n, a), r in rows.items() if n == learner and measure]
-        if here:
+        if here and sized:
             text += "; here " + ", ".join(here)
         lines += _wrap(text)
     return lines
+
+
+PAPER_RUNS = 10
+"""Runs per condition in BSA83's Figure 4."""
+
+
+def comparable(result: dict, block: dict) -> bool:
+    """Whether the figures can stand beside BSA83's: at least the paper's
+    runs, its trials and its run cap (a quick run is not comparable)."""
+    return (
+        result["runs"] >= PAPER_RUNS and result["trials"] >= scoring.TRIALS and block["cap"] >= CAP
+    )
 
 
 def _wrap(text: str) -> list[str]:

@@ -123,10 +123,14 @@ def run_compiled(
             pool.submit(one, lib, code, learner, seed, trials, cap): lane
             for lane, seed in enumerate(seeds)
         }
-        for future in as_completed(futures):
-            lengths[futures[future]] = future.result()
-            if done is not None:
-                done()
+        try:
+            for future in as_completed(futures):
+                lengths[futures[future]] = future.result()
+                if done is not None:
+                    done()
+        except KeyboardInterrupt:  # the runs not begun are dropped, not waited for
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
     return lengths
 
 

@@ -1,0 +1,102 @@
+"""What the pole experiment says of its evidence: which runs are
+independent, how much of a bin is padding, exact shares, and Ctrl-C."""
+
+import numpy as np
+import pytest
+
+from asn.census.states import cycle_position
+from asn.experiments import pole as ex
+from asn.experiments.measures import share_interval
+from asn.pole import kernel as pole_kernel
+from asn.pole import scoring
+
+
+@pytest.mark.parametrize(
+    "lengths, trials, cap, ran",
+    [
+        ([[3, 4, 5]], 4, 9, [[3, 4, 2, 0]]),  # cut in trial 3, trial 4 never run
+        ([[3, 4, 5]], 3, 100, [[3, 4, 5]]),  # under the cap: every step run
+        ([[9, 1]], 2, 9, [[9, 0]]),  # the cap reached at the end of trial 1
+        ([[2, 2, 2, 2]], 2, 3, [[2, 1]]),
+    ],
+)
+def test_the_steps_a_trial_ran(lengths, trials, cap, ran):
+    assert ex.ran(lengths, trials, cap).tolist() == ran
+
+
+def test_the_padded_share_of_a_bin_is_its_steps_never_run():
+    # one run cut in trial 3 of 10 under a cap of 9: scored 3, 4, then 4 eight times
+    lengths = [[3, 4, 5]]
+    capped, cut = scoring.run_capped(lengths[0], 10, 9)
+    assert cut == 3 and capped == [3, 4] + [4] * 8
+    shares = ex.padded_share(lengths, [capped], 9).tolist()
+    # bin 1: 3 + 4 + 4 + 4 + 4 = 19 scored, 3 + 4 + 2 run; bin 2: 20 scored, none run
+    assert shares == pytest.approx([1 - 9 / 19, 1.0])
+    uncut = ex.padded_share([[5] * 10], [[5] * 10], 1000).tolist()
+    assert uncut == [0.0, 0.0]
+
+
+def test_the_summary_gives_each_bin_its_padded_share():
+    lengths = np.array([[3, 4, 5, 5, 5], [1, 1, 1, 1, 1]])
+    got = ex.summarise(lengths, 9)["run_cap"]
+    assert got["padded_share"] == pytest.approx(
+        ex.padded_share(lengths, got["lengths"], 9).tolist()
+    )
+    assert 0 < got["padded_share"][0] < 1
+
+
+def test_shares_of_runs_have_exact_intervals():
+    got = ex.summarise(np.array([[9, 9], [1, 1], [9, 1]]), 9)
+    assert got["reached_cap"]["value"] == pytest.approx(2 / 3)
+    assert got["reached_cap"]["interval"] == pytest.approx(list(share_interval(2, 3)))
+    assert got["run_cap"]["cut_by_cap"]["interval"] == pytest.approx(list(share_interval(2, 3)))
+    none = ex.summarise(np.array([[1, 1], [1, 1]]), 9)["reached_cap"]
+    assert none["interval"] == pytest.approx([0.0, 0.8419], abs=1e-4)  # 0/2 is not [0, 0]
+
+
+def test_float_runs_are_independent_and_fixed_runs_phases_of_one_cycle():
+    summary = ex.summarise(np.arange(40).reshape(8, 5) % 7 + 1, 1000)
+    seeds = list(range(8))
+    floating = ex.independence(summary, seeds, "ase-ace", "float")
+    assert floating == {"n": 8, "n_effective": 8.0, "noise": "a generator per run"}
+    assert ex.independence(summary, seeds, "q", "fixed")["noise"] == "a generator per run"
+    fixed = ex.independence(summary, seeds, "ase-ace", "fixed")
+    phases = np.sort(cycle_position(seeds))
+    gap = min(np.diff(np.append(phases, phases[0] + 65536)))
+    assert fixed["closest_steps"] == gap // 8 and fixed["noise"].startswith("phases of one 8,192")
+    assert 1 <= fixed["n_effective"] <= 8
+
+
+def test_the_fixed_table_says_its_runs_share_one_noise_cycle():
+    row = {
+        "learner": "ase",
+        "arithmetic": "fixed",
+        "run_cap": {"peak_bin": {"value": 40, "interval": [30, 60]}},
+        "independence": {"n_effective": 3.2, "closest_steps": 316},
+    }
+    share = {"value": 0.0, "interval": [0.0, 0.6]}
+    row["run_cap"]["cut_by_cap"] = row["reached_cap"] = share
+    lines = ex._headline({"runs": 4}, {"scoring": "run cap", "cap": 300, "conditions": [row]})
+    text = " ".join(" ".join(lines).split())
+    assert lines[4].endswith("0/4 [0.00, 0.60] 0/4 [0.00, 0.60]     3")
+    assert "phases of the listing's one 8,192-step noise cycle" in text
+    assert "ase fixed closest 316 steps apart" in text
+
+
+def test_ctrl_c_drops_the_runs_not_begun(monkeypatch):
+    if pole_kernel.load() is None:
+        pytest.skip("the compiled pole kernel is not built")
+    began = []
+    real = pole_kernel._compiled_run
+
+    def counted(*args):
+        began.append(args[4])
+        return real(*args)
+
+    def interrupt():
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(pole_kernel, "_compiled_run", counted)
+    with pytest.raises(KeyboardInterrupt):
+        pole_kernel.run_compiled("random", list(range(40)), 3, 300, workers=1, done=interrupt)
+    assert len(began) <= 2  # the first, and at most one the worker had taken
