@@ -1,6 +1,8 @@
 """What the pole experiment says of its evidence: which runs are
 independent, how much of a bin is padding, exact shares, and Ctrl-C."""
 
+import time
+
 import numpy as np
 import pytest
 
@@ -89,8 +91,9 @@ def test_ctrl_c_drops_the_runs_not_begun(monkeypatch):
     began = []
     real = pole_kernel._compiled_run
 
-    def counted(*args):
-        began.append(args[4])
+    def counted(*args):  # a run long enough that the pool has runs still queued
+        began.append(args[3])
+        time.sleep(0.05)
         return real(*args)
 
     def interrupt():
