@@ -129,7 +129,7 @@ def test_the_table_s_figures_are_the_json_s(capsys):
     assert f"{round(cut['value'] * 3)}/3 [{low:.2f}, {high:.2f}]" in line
     # the share's interval is exact: Clopper-Pearson at the 3 runs
     assert [low, high] == pytest.approx(list(share_interval(round(cut["value"] * 3), 3)))
-    assert line.endswith(f"{row['independence']['n_effective']:.0f}")
+    assert row["independence"] == {"n": 3, "n_effective": 3.0, "noise": "a generator per run"}
 
 
 def test_the_bsa83_panel_is_on_a_log_axis_with_whole_trials(capsys):

@@ -74,15 +74,15 @@ def test_the_fixed_table_says_its_runs_share_one_noise_cycle():
         "learner": "ase",
         "arithmetic": "fixed",
         "run_cap": {"peak_bin": {"value": 40, "interval": [30, 60]}},
-        "independence": {"n_effective": 3.2, "closest_steps": 316},
+        "independence": {"n": 4, "n_effective": 3.2, "closest_steps": 316},
     }
     share = {"value": 0.0, "interval": [0.0, 0.6]}
     row["run_cap"]["cut_by_cap"] = row["reached_cap"] = share
     lines = ex._headline({"runs": 4}, {"scoring": "run cap", "cap": 300, "conditions": [row]})
     text = " ".join(" ".join(lines).split())
-    assert lines[4].endswith("0/4 [0.00, 0.60] 0/4 [0.00, 0.60]     3")
+    assert lines[4].endswith("   0/4 [0.00, 0.60]   0/4 [0.00, 0.60]")
     assert "phases of the listing's one 8,192-step noise cycle" in text
-    assert "ase fixed closest 316 steps apart" in text
+    assert "ase fixed closest 316 steps apart, n_effective 3 of 4" in text
 
 
 def test_ctrl_c_drops_the_runs_not_begun(monkeypatch):

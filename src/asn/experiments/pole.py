@@ -497,22 +497,16 @@ def _headline(result: dict, block: dict) -> list[str]:
     lines = [
         "peak bin: 95% bootstrap over runs; shares: exact 95% (Clopper-Pearson); cut:",
         f"runs the run cap ended before the last trial; trial of {cap}: runs in which",
-        f"one trial lasted {cap} steps; n_eff: runs that count as independent",
-        f"{'condition':<15}{'peak bin':>23}{'cut':>17}{'trial of ' + cap:>17}{'n_eff':>6}",
+        f"one trial lasted {cap} steps",
+        f"{'condition':<15}{'peak bin':>25}{'cut':>19}{'trial of ' + cap:>19}",
     ]
     for row in block["conditions"]:
         scores = row["run_cap"]
         lines.append(
-            f"{label(row):<15}{_steps(scores['peak_bin']):>23}"
-            f"{_share(scores['cut_by_cap'], runs):>17}{_share(row['reached_cap'], runs):>17}"
-            f"{_effective(row):>6}"
+            f"{label(row):<15}{_steps(scores['peak_bin']):>25}"
+            f"{_share(scores['cut_by_cap'], runs):>19}{_share(row['reached_cap'], runs):>19}"
         )
     return lines + _phases(block)
-
-
-def _effective(row: dict) -> str:
-    found = row.get("independence", {}).get("n_effective")
-    return "-" if found is None else f"{found:.0f}"
 
 
 def _phases(block: dict) -> list[str]:
@@ -521,12 +515,15 @@ def _phases(block: dict) -> list[str]:
     if not fixed:
         return []
     told = ", ".join(
-        f"{label(r)} closest {r['independence']['closest_steps']:,} steps apart" for r in fixed
+        f"{label(r)} closest {r['independence']['closest_steps']:,} steps apart, "
+        f"n_effective {r['independence']['n_effective']:.0f} of {r['independence']['n']}"
+        for r in fixed
     )
     return textwrap.wrap(
         f"fixed-point runs are phases of the listing's one {FIXED_PERIOD:,}-step noise "
-        f"cycle (RND = seed + k), not independent draws: {told}; float runs each have "
-        "a generator of their own",
+        f"cycle (RND = seed + k), not independent draws: {told} (n_effective: the "
+        "runs that count as independent, from their outcomes in cycle order); float "
+        "runs each have a generator of their own",
         WIDTH,
     )
 
