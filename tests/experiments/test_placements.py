@@ -125,3 +125,46 @@ def test_the_unpaired_interval_covers_at_unequal_sizes():
         for _ in range(200)
     )
     assert 0.88 <= covered / 200 <= 0.98
+
+
+def test_the_resamples_are_the_seeded_draws_of_placements():
+    values = np.array([0.0, 1, 10, 11, 100, 101, 1000])
+    labels = np.array([0, 0, 1, 1, 2, 2, 3])
+    members = [np.flatnonzero(labels == k) for k in range(4)]
+    picks = np.random.default_rng(1982).integers(0, 4, size=(50, 4))
+    means = [values[np.concatenate([members[k] for k in row])].mean() for row in picks]
+    want = list(np.quantile(means, [0.025, 0.975]))
+    got = cluster_interval(values, labels, np.mean, resamples=50)
+    assert got["interval"] == pytest.approx(want) and got["estimate"] == values.mean()
+    assert cluster_interval(values, labels) == cluster_interval(values, labels, seed=1982)
+    again = cluster_difference(values, values[::-1], labels, resamples=50)
+    chosen = [np.concatenate([members[k] for k in row]) for row in picks]
+    diffs = [values[c].mean() - values[::-1][c].mean() for c in chosen]
+    assert again["interval"] == pytest.approx(list(np.quantile(diffs, [0.025, 0.975])))
+
+
+def test_one_value_and_one_resample_are_enough():
+    assert cluster_interval([3.0], [0], resamples=1) == {
+        "estimate": 3.0,
+        "interval": [3.0, 3.0],
+        "clusters": 1,
+    }
+    assert cluster_difference([3.0], [1.0], [0], resamples=1)["interval"] == [2.0, 2.0]
+    assert unpaired_difference([3.0], [1.0], resamples=1)["interval"] == [2.0, 2.0]
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: cluster_interval([], []), "one cluster label per value"),
+        (lambda: cluster_interval([1, 2], [0]), "1 labels, 2 values"),
+        (lambda: cluster_interval([1], [0], resamples=0), "resamples must be at least 1"),
+        (lambda: cluster_difference([1, 2], [1], [0, 1]), "equal shapes"),
+        (lambda: cluster_difference([1], [1], [0], resamples=0), "resamples must be"),
+        (lambda: unpaired_difference([1], [1], resamples=0), "resamples must be"),
+        (lambda: unpaired_difference([1], []), "values on both sides"),
+    ],
+)
+def test_the_refusals_say_why(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()

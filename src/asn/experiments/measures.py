@@ -421,6 +421,13 @@ def _clusters(values, clusters) -> tuple[np.ndarray, list[np.ndarray]]:
     return data, [np.flatnonzero(which == k) for k in range(names.size)]
 
 
+def _placement_draws(count: int, resamples: int, seed: int) -> np.ndarray:
+    """(resamples, count) placements drawn with replacement, seeded."""
+    if resamples < 1:
+        raise ValueError(f"resamples must be at least 1, not {resamples}")
+    return np.random.default_rng(seed).integers(0, count, size=(resamples, count))
+
+
 def cluster_interval(
     values,
     clusters,
@@ -441,10 +448,8 @@ def cluster_interval(
     >>> cluster_interval([1, 1, 5, 5], [0, 0, 1, 1], np.mean, resamples=200, seed=0)
     {'estimate': 3.0, 'interval': [1.0, 5.0], 'clusters': 2}
     """
-    if resamples < 1:
-        raise ValueError(f"resamples must be at least 1, not {resamples}")
     data, members = _clusters(values, clusters)
-    picks = np.random.default_rng(seed).integers(0, len(members), size=(resamples, len(members)))
+    picks = _placement_draws(len(members), resamples, seed)
     estimates = np.array(
         [statistic(data[np.concatenate([members[k] for k in row])]) for row in picks]
     )
@@ -482,7 +487,7 @@ def cluster_difference(
     if a.shape != b.shape:
         raise ValueError(f"paired values need equal shapes, not {a.shape} and {b.shape}")
     _, members = _clusters(a, clusters)
-    picks = np.random.default_rng(seed).integers(0, len(members), size=(resamples, len(members)))
+    picks = _placement_draws(len(members), resamples, seed)
     estimates = []
     for row in picks:
         chosen = np.concatenate([members[k] for k in row])
@@ -526,6 +531,8 @@ def unpaired_difference(
     b = np.asarray(second, dtype=float).reshape(-1)
     if a.size == 0 or b.size == 0:
         raise ValueError("an unpaired difference needs values on both sides")
+    if resamples < 1:
+        raise ValueError(f"resamples must be at least 1, not {resamples}")
     rng = np.random.default_rng(seed)
     rows_a = rng.integers(0, a.size, size=(resamples, a.size))
     rows_b = rng.integers(0, b.size, size=(resamples, b.size))
