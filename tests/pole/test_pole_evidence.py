@@ -103,3 +103,9 @@ def test_ctrl_c_drops_the_runs_not_begun(monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         pole_kernel.run_compiled("random", list(range(40)), 3, 300, workers=1, done=interrupt)
     assert len(began) <= 2  # the first, and at most one the worker had taken
+
+
+def test_a_seed_past_the_cells_is_its_rnd_mod_65536():
+    summary = ex.summarise(np.arange(15).reshape(3, 5) % 4 + 1, 1000)
+    wrapped = ex.independence(summary, [65535, 65536, 65537], "ase", "fixed")
+    assert wrapped == ex.independence(summary, [65535, 0, 1], "ase", "fixed")
