@@ -168,3 +168,9 @@ def test_one_value_and_one_resample_are_enough():
 def test_the_refusals_say_why(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+def test_the_unpaired_resamples_are_seeded_by_1982():
+    a, b = [1.0, 5, 2, 8, 3], [2.0, 9, 4, 4]
+    assert unpaired_difference(a, b) == unpaired_difference(a, b, seed=1982)
+    assert unpaired_difference(a, b)["interval"] != unpaired_difference(a, b, seed=7)["interval"]

@@ -109,3 +109,23 @@ def test_a_seed_past_the_cells_is_its_rnd_mod_65536():
     summary = ex.summarise(np.arange(15).reshape(3, 5) % 4 + 1, 1000)
     wrapped = ex.independence(summary, [65535, 65536, 65537], "ase", "fixed")
     assert wrapped == ex.independence(summary, [65535, 0, 1], "ase", "fixed")
+
+
+@pytest.mark.parametrize("wrap, steps", [(16, 2), (23, 2), (24, 3), (15, 1)])
+def test_the_closest_phases_are_measured_round_the_cycle(wrap, steps):
+    from asn.census.states import _cycle
+
+    order = _cycle()[0]
+    seeds = [int(order[5]), int(order[(5 - wrap) % 65536])]  # `wrap` draws apart across 0
+    summary = ex.summarise(np.array([[3] * 5, [4] * 5]), 1000)
+    assert ex.independence(summary, seeds, "ase", "fixed")["closest_steps"] == steps
+
+
+def test_n_effective_of_the_fixed_runs_is_dependence_s_to_a_tenth():
+    from asn.experiments.measures import dependence
+
+    lengths = (np.arange(60).reshape(12, 5) * 7919) % 97 + 1
+    summary = ex.summarise(lengths, 10_000)
+    seeds = list(range(12))
+    want = dependence(ex.scored(summary).mean(axis=1), np.array(seeds)).n_effective
+    assert ex.independence(summary, seeds, "ase", "fixed")["n_effective"] == round(want, 1)
