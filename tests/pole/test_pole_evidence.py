@@ -124,8 +124,11 @@ def test_the_closest_phases_are_measured_round_the_cycle(wrap, steps):
 def test_n_effective_of_the_fixed_runs_is_dependence_s_to_a_tenth():
     from asn.experiments.measures import dependence
 
-    lengths = (np.arange(60).reshape(12, 5) * 7919) % 97 + 1
-    summary = ex.summarise(lengths, 10_000)
-    seeds = list(range(12))
-    want = dependence(ex.scored(summary).mean(axis=1), np.array(seeds)).n_effective
-    assert ex.independence(summary, seeds, "ase", "fixed")["n_effective"] == round(want, 1)
+    # runs whose outcomes follow their place on the cycle: far fewer than 16 independent
+    seeds = np.arange(16)
+    rank = np.argsort(np.argsort(cycle_position(seeds)))
+    means = (100 + 50 * np.sin(2 * np.pi * rank / 16)).astype(int)
+    summary = ex.summarise(np.repeat(means[:, None], 5, axis=1), 10**6)
+    want = dependence(ex.scored(summary).mean(axis=1), seeds).n_effective
+    got = ex.independence(summary, seeds.tolist(), "ase", "fixed")["n_effective"]
+    assert got == round(want, 1) and 2 < got < 5
