@@ -174,3 +174,11 @@ def test_the_unpaired_resamples_are_seeded_by_1982():
     a, b = [1.0, 5, 2, 8, 3], [2.0, 9, 4, 4]
     assert unpaired_difference(a, b) == unpaired_difference(a, b, seed=1982)
     assert unpaired_difference(a, b)["interval"] != unpaired_difference(a, b, seed=7)["interval"]
+
+
+@pytest.mark.parametrize(
+    "first, second, differ",
+    [([1.0], [1.0], False), ([1.5], [1.0], True), ([1.0], [1.5], True), ([3.0], [1.0], True)],
+)
+def test_unpaired_differ_is_an_interval_that_excludes_zero(first, second, differ):
+    assert unpaired_difference(first, second, resamples=1)["differ"] is differ

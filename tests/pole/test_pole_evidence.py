@@ -20,6 +20,8 @@ from asn.pole import scoring
         ([[3, 4, 5]], 3, 100, [[3, 4, 5]]),  # under the cap: every step run
         ([[9, 1]], 2, 9, [[9, 0]]),  # the cap reached at the end of trial 1
         ([[2, 2, 2, 2]], 2, 3, [[2, 1]]),
+        ([[12]], 1, 10, [[10]]),  # a first trial longer than the cap runs the cap
+        ([[5, 10, 3]], 3, 8, [[5, 3, 0]]),  # after the cut, nothing
     ],
 )
 def test_the_steps_a_trial_ran(lengths, trials, cap, ran):
