@@ -134,3 +134,19 @@ def test_n_effective_of_the_fixed_runs_is_dependence_s_to_a_tenth():
     want = dependence(ex.scored(summary).mean(axis=1), seeds).n_effective
     got = ex.independence(summary, seeds.tolist(), "ase", "fixed")["n_effective"]
     assert got == round(want, 1) and 2 < got < 5
+
+
+def test_one_run_s_share_is_one_of_one():
+    got = ex.summarise(np.array([[9, 9]]), 9)
+    assert got["reached_cap"]["interval"] == pytest.approx(list(share_interval(1, 1)))
+
+
+def test_padding_is_printed_only_for_conditions_with_cut_runs():
+    gym = {"learner": "q", "arithmetic": "float", "bins": [1.0]}
+    uncut = {"learner": "ase", "arithmetic": "float", "run_cap": {"padded_share": [0.0, 0.0]}}
+    cut = {"learner": "ase-ace", "arithmetic": "fixed", "run_cap": {"padded_share": [0.0, 0.92]}}
+    assert ex._padding({"conditions": [gym, uncut]}, [0, 1]) == []
+    assert ex._padding({"conditions": [gym, uncut, cut]}, [0, 1]) == [
+        "share of each bin that is padding (steps the run cap left unrun):",
+        "ase-ace fixed         0%      92%",
+    ]
