@@ -95,6 +95,7 @@ def test_bad_samples_are_refused(call):
         ([6, 7, 8, 9, 10], [1, 2, 3, 4, 5], 0.012185780355344813),
         ([1, 1], [1, 1], 1.0),
         ([3.0], [3.0], 1.0),
+        ([1.0], [], 1.0),  # one value in all: nothing to rank
     ],
 )
 def test_mann_whitney_against_scipy(first, second, p):
