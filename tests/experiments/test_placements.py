@@ -96,6 +96,7 @@ def test_bad_samples_are_refused(call):
         ([1, 1], [1, 1], 1.0),
         ([3.0], [3.0], 1.0),
         ([1.0], [], 1.0),  # one value in all: nothing to rank
+        ([1, 2], [3], 0.5402913746074199),  # a variance under 1
     ],
 )
 def test_mann_whitney_against_scipy(first, second, p):
