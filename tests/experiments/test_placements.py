@@ -184,3 +184,26 @@ def test_the_unpaired_resamples_are_seeded_by_1982():
 )
 def test_unpaired_differ_is_an_interval_that_excludes_zero(first, second, differ):
     assert unpaired_difference(first, second, resamples=1)["differ"] is differ
+
+
+@pytest.mark.parametrize(
+    "first, second, differ",
+    [([1.0], [1.0], False), ([1.5], [1.0], True), ([1.0], [1.5], True), ([0.5], [1.5], True)],
+)
+def test_cluster_differ_is_an_interval_that_excludes_zero(first, second, differ):
+    assert cluster_difference(first, second, [0], resamples=1)["differ"] is differ
+
+
+def test_a_tied_placement_is_not_lower():
+    found = cluster_difference([1.0, 2, 3, 3], [1.0, 2, 4, 4], [0, 0, 1, 1], resamples=5)
+    assert found["lower_in"] == 1
+
+
+def test_the_unpaired_resamples_are_the_seeded_generator_s_rows():
+    a, b = np.array([1.0, 5, 2, 8, 3]), np.array([2.0, 9, 4, 4])
+    rng = np.random.default_rng(1982)
+    rows_a = rng.integers(0, a.size, size=(40, a.size))
+    rows_b = rng.integers(0, b.size, size=(40, b.size))
+    diffs = [a[x].mean() - b[y].mean() for x, y in zip(rows_a, rows_b, strict=True)]
+    got = unpaired_difference(a, b, resamples=40)["interval"]
+    assert got == pytest.approx(list(np.quantile(diffs, [0.025, 0.975])))
