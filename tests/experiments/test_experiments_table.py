@@ -673,7 +673,6 @@ def test_goal_row_by_hand():
         "start_distance": np.array([[2.0, 5.0], [5.0, 20.0]]),
         "period": np.array([[1, 2], [0, 1]]),
     }
-    d = result["distance"]
     assert goal._row("x", result) == {
         "network": "x",
         "distance": {
@@ -686,10 +685,14 @@ def test_goal_row_by_hand():
             "block": 1,
             "interval": [3.0, 9.0],
         },
+        # two tests: a resample of them is (0, 0), (0, 1) or (1, 1), medians 3.5, 5.5, 8.5
+        "distance_over_tests": {"estimate": 5.5, "interval": [3.5, 8.5], "clusters": 2},
         "within_5": 0.5,
-        "within_5_interval": list(bootstrap_interval(d <= 5, np.mean)),
+        "within_5_interval": pytest.approx(list(share_interval(1, 2))),  # 2 states, one share
+        "within_5_n_effective": 2.0,
         "closer": 0.5,
-        "closer_interval": [0.5, 0.5],  # each state has one test closer, one not
+        "closer_interval": pytest.approx([0.0126, 0.9874], abs=1e-4),  # 1 of 2, exact
+        "closer_n_effective": 2.0,
         "frozen": {"stopped": 0.5, "oscillating": 0.25, "cycle": 0.0, "unsettled": 0.25},
     }
 
@@ -701,7 +704,13 @@ def test_goal_table():
     row = {
         "network": "goal inputs",
         "arithmetic": "fixed",
-        "distance": {"median": 12.345, "q25": 3.04, "q75": 100.06, "interval": [10.0, 14.5]},
+        "distance": {
+            "median": 12.345,
+            "q25": 3.04,
+            "q75": 100.06,
+            "interval": [10.0, 14.5],
+            "n_effective": 566.4,
+        },
         "within_5": 0.125,
         "within_5_interval": [0.0625, 0.25],
         "closer": 0.875,
@@ -717,7 +726,18 @@ def test_goal_table():
         "start_distance": {"median": 98.76},
         "bound": {"median": 0.0, "within_5": 1.0},
         "rows": [row, {**row, "arithmetic": "float", "network": "1982, one goal"}],
-        "compared": [{"arithmetic": "fixed", "against": "1982, one goal", "sign_test_p": 0.0123}],
+        "compared": [
+            {
+                "arithmetic": "fixed",
+                "against": "1982, one goal",
+                "difference": -3.456,
+                "interval": [-4.5, -2.25],
+                "n": 4096,
+                "n_effective": 812.3,
+                "over_tests": {"interval": [-5.0, -1.0], "lower_in": 4, "clusters": 5},
+                "sign_test_p": 0.0123,
+            }
+        ],
     }
     assert goal.format_table(document) == (
         "the moving goal: 4,096 RND states, 10,000 learning steps (goal moved every 500),\n"
@@ -725,17 +745,23 @@ def test_goal_table():
         "distance to an unseen goal at the start: median 98.8\n"
         "the control, a perfect controller that knows the goal: median 0.0, d<=5 100%\n"
         "in fixed point (16-bit cells):\n"
-        "network              median d     95% interval   d<=5  closer  stopped\n"
-        "goal inputs              12.3   [10.00, 14.50]    12%     88%     100%\n"
+        "network              median d     95% interval  n_eff   d<=5  closer  stopped\n"
+        "goal inputs              12.3   [10.00, 14.50]    566    12%     88%     100%\n"
         "in float64:\n"
-        "network              median d     95% interval   d<=5  closer  stopped\n"
-        "1982, one goal           12.3   [10.00, 14.50]    12%     88%     100%\n"
-        "state by state (paired sign test on each state's mean d): fixed: goal inputs\n"
-        "against 1982, one goal p = 0.012\n"
+        "network              median d     95% interval  n_eff   d<=5  closer  stopped\n"
+        "1982, one goal           12.3   [10.00, 14.50]    566    12%     88%     100%\n"
+        "fixed, goal inputs less 1982, one goal (mean d per state): -3.46 [-4.50, -2.25]\n"
+        "(4,096 states, 812 effective); over the 5 tests [-5.00, -1.00], lower in 4 of\n"
+        "them; sign test p = 0.012\n"
     )
+    old = {**document, "compared": [{"arithmetic": "fixed", "against": "x", "sign_test_p": 0.5}]}
+    assert goal.format_table(old).endswith("\nfixed: goal inputs against x p = 0.5\n")
     wide = goal.format_table(document, wide=True).splitlines()
-    assert wide[5].split() == (
-        "network median d q25 q75 95% interval d<=5 closer stopped d<=5 95% closer 95%".split()
+    assert (
+        wide[5].split()
+        == (
+            "network median d q25 q75 95% interval n_eff d<=5 closer stopped d<=5 95% closer 95%"
+        ).split()
     )
     assert wide[6].endswith("100%    [6%, 25%]  [75%, 100%]")
     assert "    3.0  100.1" in wide[6]
@@ -781,7 +807,13 @@ def test_actuator_table():
             {"actuator": "velocity (=inc)", "arithmetic": "float", **_short_row()},
         ],
         "differences": {
-            "increment": {"differ": True},
+            "increment": {
+                "differ": True,
+                "difference": 1.2,
+                "interval": [0.8, 1.6],
+                "n": 16384,
+                "n_effective": 512,
+            },
             "velocity": {"differ": False},
         },
     }
@@ -797,7 +829,8 @@ def test_actuator_table():
         "mode            " + SHORT_HEADER + "\n"
         "velocity (=inc) " + SHORT_ROW + "\n"
         "fixed against float, frozen d: differ for increment; no difference measured for\n"
-        "velocity\n"
+        "velocity; fixed - float, mean frozen d per state: increment +1.20 [0.80, 1.60]\n"
+        "(16,384 states, 512 effective)\n"
     )
     wide = actuator.format_table(document, wide=True).splitlines()
     assert wide[3] == "mode            " + HEADER + WIDE_TAIL
@@ -805,22 +838,39 @@ def test_actuator_table():
     assert max(len(line) for line in actuator.format_table(document).splitlines()) <= 80
 
 
+def _ranked(encoder: str, apart: bool, **against) -> dict:
+    return {
+        "arithmetic": "fixed",
+        "scale": "scaled",
+        "encoder": encoder,
+        "apart_from_next": apart,
+        **against,
+    }
+
+
 def test_representation_table():
+    over_goals = {"estimate": 3.6, "interval": [3.16, 4.12], "clusters": 16}
     document = {
         "states": 1024,
         "places": 16,
         "session": {"learn_steps": [1000, 2000]},
         "rows": [
-            {"encoder": "tiles 4x5", "c": 275, "inputs": 60, "arithmetic": "fixed", **_short_row()}
+            {
+                "encoder": "tiles 4x5",
+                "c": 275,
+                "inputs": 60,
+                "arithmetic": "fixed",
+                **_short_row(),
+                "frozen_over_goals": over_goals,
+            }
         ],
         "order": [
-            {"arithmetic": "fixed", "scale": "scaled", "encoder": "ramps", "apart_from_next": True},
-            {
-                "arithmetic": "fixed",
-                "scale": "scaled",
-                "encoder": "tiles 4x5",
-                "apart_from_next": False,
-            },
+            _ranked("ramps", True, lower_in=11, goals=16),
+            _ranked("tiles 4x5", False),
+        ],
+        "order_learned": [
+            _ranked("tiles 4x5", False, lower_in=9, goals=16),
+            _ranked("ramps", False),
         ],
     }
     assert representation.format_table(document) == (
@@ -830,8 +880,12 @@ def test_representation_table():
         "in fixed point (16-bit cells):\n"
         "encoder      C  in" + SHORT_HEADER + "\n"
         "tiles 4x5  275  60" + SHORT_ROW + "\n"
-        "most precise first (fixed, C scaled; < intervals apart, ~ not): ramps < tiles\n"
-        "4x5\n"
+        "frozen d in fixed, 95% interval over the 16 goals (cluster bootstrap): tiles 4x5\n"
+        "C 275 [3.16, 4.12]\n"
+        "most precise first by frozen (fixed, C scaled; < the paired difference over the\n"
+        "goals excludes 0, ~ not; lower in k/n goals): ramps < (11/16) tiles 4x5\n"
+        "most precise first by d@2000 (fixed, C scaled; < the paired difference over the\n"
+        "goals excludes 0, ~ not; lower in k/n goals): tiles 4x5 ~ (9/16) ramps\n"
     )
     assert "name" not in document["rows"][0]
 
@@ -873,6 +927,23 @@ def test_arithmetic_table():
         "state by state after 2,000 steps: float closer 50%, farther 25%, level 25%;\n"
         "median difference -0.12\n"
     )
+    # the share closer with its exact interval, the frozen effect after
+    paired["float_closer_interval"] = [0.4567, 0.5432]
+    paired["frozen"] = {**paired["learned"], "difference": 0.5, "interval": [0.25, 0.75]}
+    assert arithmetic.format_table(document) == table + (
+        "float - fixed, mean d@2000: -0.20 [-0.30, -0.10] (16,384 states, 566 effective);\n"
+        "state by state after 2,000 steps: float closer 50% [46%, 54%], farther 25%,\n"
+        "level 25%; median difference -0.12; fixed - float, mean frozen d: +0.50 [0.25,\n"
+        "0.75] (16,384 states, 566 effective)\n"
+    )
+
+
+def test_arithmetic_paired_gives_the_share_closer_an_exact_interval():
+    fixed = {"distance": np.array([[9.0, 9, 9, 9]]), "frozen_distance": np.ones((1, 4))}
+    floating = {"distance": np.array([[1.0, 1, 1, 10]]), "frozen_distance": np.ones((1, 4))}
+    got = arithmetic.paired(fixed, floating)
+    assert got["float_closer"] == 0.75 and got["float_closer_n_effective"] == 4.0
+    assert got["float_closer_interval"] == pytest.approx(list(share_interval(3, 4)))
 
 
 def test_goal_progress_counts_every_network_s_machine_steps():
