@@ -33,6 +33,7 @@ from asn.batch.general import FixedLane, FloatHiddenLane, FloatLane, HiddenLane
 from asn.batch.lane1982 import CHUNK, Lane1982
 from asn.cells import N_STATES, cell, do_count
 from asn.core.config import Config
+from asn.core.views import integer, integers
 
 __all__ = ["Batch", "engine"]
 
@@ -84,6 +85,14 @@ def _matrix_view(name: str, shape: Callable[[Config], tuple[int, int]], doc: str
     return property(get, put, doc=doc)
 
 
+def _check_numbers(**arguments) -> None:
+    """Each of the constructor's numbers a whole number or an array of them, or a
+    TypeError naming the argument (a bool, a string or a fraction is refused)."""
+    for name, value in arguments.items():
+        if value is not None or name not in ("start", "goal"):  # None: at the origin
+            integers("Batch", name, value)
+
+
 def engine(config: Config) -> type:
     """The lane that steps machines of `config`: the 1982 lane for the listing's
     configuration, else a general lane (fixed or float, with a hidden layer or
@@ -133,6 +142,12 @@ class Batch:
         config: Config | None = None,
         **options,
     ):
+        _check_numbers(rnd=rnd, start=start, goal=goal, c=c, std=std, stepsize=stepsize, r=r)
+        chunk = integer("Batch", "chunk", chunk)
+        cells, inputs = (
+            None if v is None else integer("Batch", k, v)
+            for k, v in (("cells", cells), ("inputs", inputs))
+        )
         config = config if config is not None else Config.from_options(**options)
         if (cells or config.cells, inputs or config.output_inputs) != (
             config.cells,
@@ -282,7 +297,7 @@ class Batch:
         float64). Otherwise returns None. ``progress(done, total)`` is told
         machine-steps done after each chunk.
         """
-        total = do_count(int(n))
+        total = do_count(integer("steps", "n", n))
         out = arrays.recording(record, every, total, self.n, self.config.joints, self.float)
         for lo in range(0, self.n, self.chunk):
             hi = min(lo + self.chunk, self.n)

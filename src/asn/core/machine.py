@@ -50,7 +50,9 @@ reconfiguring :mod:`asn.core.persistence`.
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable, Sequence
+from numbers import Integral, Real
 from typing import TextIO
 
 from asn.cells import Random, cell
@@ -61,7 +63,7 @@ from asn.core.evaluation import VEXP, Learning, reads
 from asn.core.network import Exponents, Tracer
 from asn.core.persistence import VARIABLES
 from asn.core.plant import CartesianManipulator, Plant, PlantError
-from asn.core.views import MachineViews
+from asn.core.views import MachineViews, integer
 
 APPENDIX_A_RND = 45974  # the one RND state that replays Appendix A
 
@@ -103,7 +105,10 @@ class Machine(MachineViews):
         std: int = 200,
         **options,
     ):
+        rnd, c, std = (integer("Machine", k, v) for k, v in (("rnd", rnd), ("c", c), ("std", std)))
         config = Config.from_options(**options)
+        if plant is not None:
+            _check_protocol(plant)
         if plant is not None and "joints" not in options:
             config = config.replace(joints=_sensed_joints(plant))
         elif plant is not None and _sensed_joints(plant) != config.joints:
@@ -134,7 +139,7 @@ class Machine(MachineViews):
     # -- cells: every variable is wrapped to 16 bits on store -------------
     def __setattr__(self, name, value):
         if name in _CELL_VARIABLES:
-            value = self.__dict__["arith"].variable(name, value)
+            value = _variable(self.__dict__["arith"], name, value)
         super().__setattr__(name, value)
 
     @property
@@ -178,6 +183,7 @@ class Machine(MachineViews):
 
     def cellnc(self, j: int) -> None:
         """CELLNC ( j -- ): one cell's S and Y (block 305)."""
+        j = integer("cellnc", "j", j)
         self.network.cellnc(j, self.random, self.std, self._tracer())
 
     def _input_layer(self):
@@ -244,6 +250,7 @@ class Machine(MachineViews):
 
     def store_pos(self, i: int, value: int) -> None:
         """!POS ( n i -- ): place joint i, without EVAL (block 313)."""
+        i, value = integer("store_pos", "i", i), integer("store_pos", "value", value)
         position = list(self.last_position)
         if not 0 <= i < len(position):
             raise IndexError(f"joint {i} out of range 0..{len(position) - 1}")
@@ -325,7 +332,7 @@ class Machine(MachineViews):
 
         Nothing changes unless the plant both moves and evaluates.
         """
-        target = tuple(cell(int(j)) for j in joints)
+        target = tuple(cell(integer("move_to", k + 1, j)) for k, j in enumerate(joints))
         if len(target) != len(self.last_position):
             raise ValueError(f"MOVE-TO needs {len(self.last_position)} joints, got {len(target)}")
         self.plant.move_to(*target)
@@ -349,7 +356,7 @@ class Machine(MachineViews):
         """!GOAL ( GX GY GZ -- )."""
         if len(goal) != self.config.joints:
             raise ValueError(f"!GOAL needs {self.config.joints} joints, got {len(goal)}")
-        self.plant.set_goal(*(cell(int(g)) for g in goal))
+        self.plant.set_goal(*(cell(integer("set_goal", k + 1, g)) for k, g in enumerate(goal)))
 
     def zero_net(self) -> None:
         """ZERO-NET: W X S Y YOLD and NSTEPS to zero."""
@@ -475,7 +482,7 @@ class Machine(MachineViews):
         `progress(done, total)` is told after each step. An exception in a
         step ends the run after the last completed step and propagates.
         """
-        total = max(1, int(n))
+        total = max(1, integer("steps", "n", n))
         self.show_prms()
         if fastpath.applies(self):
             self._fast_steps(total, should_stop, progress)
@@ -627,6 +634,40 @@ class Machine(MachineViews):
 
 
 _CELL_VARIABLES = frozenset(VARIABLES)
+_FLOAT_VARIABLES = frozenset(("p", "pold", "r"))  # floats in the float variant
+
+PLANT_PROTOCOL = ("stepsize", "goal", "sense", "act", "eval", "move_to", "set_goal")
+"""What a plant must have (:class:`asn.core.plant.Plant`): STEPSIZE, the goal, and
+SENSE, ACT, EVAL, MOVE-TO and !GOAL as methods."""
+
+_MISSING = object()
+
+
+def _variable(arith, name: str, value):
+    """A block 300 variable as stored (a cell, or a float for P POLD R in float),
+    or a TypeError: a bool, a string or (but for those floats) a float is refused."""
+    floats = arith.is_float and name in _FLOAT_VARIABLES
+    if isinstance(value, bool) or not isinstance(value, Real if floats else Integral):
+        wanted = "a number" if floats else "int"
+        raise TypeError(f"Machine.{name} must be {wanted}, not {type(value).__name__}")
+    return arith.variable(name, value)
+
+
+def _check_protocol(plant: object) -> None:
+    """A plant has every member of :data:`PLANT_PROTOCOL` (the methods callable),
+    read without calling a property, or a TypeError names what it lacks."""
+    lacking = []
+    for name in PLANT_PROTOCOL:
+        member = inspect.getattr_static(plant, name, _MISSING)
+        is_method = name not in ("stepsize", "goal")
+        if member is _MISSING or (is_method and not callable(getattr(plant, name))):
+            lacking.append(f"{name}()" if is_method else name)
+    if lacking:
+        raise TypeError(
+            "a plant must have stepsize, goal, sense(), act(moves), eval(), move_to(*joints) "
+            f"and set_goal(*goal) (asn.core.plant.Plant); {type(plant).__name__} lacks "
+            + ", ".join(lacking)
+        )
 
 
 def _arm(config: Config) -> CartesianManipulator:

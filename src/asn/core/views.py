@@ -8,12 +8,60 @@ is part of). Every store is wrapped to a cell, as `!` does.
 
 from __future__ import annotations
 
+from numbers import Integral, Real
 from typing import Any
 
 import numpy as np
 
 from asn.cells import cell, ucell
 from asn.core.plant import CartesianManipulator, Plant
+
+
+def integer(function: str, name: str | int, value: Any) -> int:
+    """`value` as an int, or the TypeError Python's own functions raise, naming
+    the argument (by its name, or its position from 1); a bool is not an int.
+
+    >>> integer("steps", "n", "3")
+    Traceback (most recent call last):
+    TypeError: steps() argument 'n' must be int, not str
+    """
+    if isinstance(value, bool) or not isinstance(value, Integral):
+        raise TypeError(f"{function}() argument {_named(name)} must be int, not {_kind(value)}")
+    return int(value)
+
+
+def real(function: str, name: str | int, value: Any) -> Any:
+    """`value` as a number (int or float), or a TypeError naming the argument; no bool."""
+    if isinstance(value, bool) or not isinstance(value, Real):
+        raise TypeError(
+            f"{function}() argument {_named(name)} must be a number, not {_kind(value)}"
+        )
+    return value
+
+
+def integers(function: str, name: str, values: Any, *, floats: bool = False) -> np.ndarray:
+    """`values` as an array of whole numbers (any numbers, with `floats`), or a
+    TypeError naming the argument. A scalar is held to :func:`integer` (or
+    :func:`real`); an array may hold whole floats (``w / 1``), never a
+    fraction, a bool or a string."""
+    if np.ndim(values) == 0 and not isinstance(values, np.ndarray):
+        (real if floats else integer)(function, name, values)
+    array = np.asarray(values)
+    kind = array.dtype.kind
+    whole = kind != "f" or (np.isfinite(array).all() and np.array_equal(array, np.trunc(array)))
+    fraction = not floats and not whole
+    if array.size and (kind not in "iuf" or fraction):
+        wanted = "numbers" if floats else "whole numbers"
+        raise TypeError(f"{function}() argument {_named(name)} must be {wanted}, not {array.dtype}")
+    return array
+
+
+def _named(name: str | int) -> str:
+    return f"'{name}'" if isinstance(name, str) else str(name)
+
+
+def _kind(value: Any) -> str:
+    return type(value).__name__
 
 
 class MachineViews:
@@ -35,7 +83,7 @@ class MachineViews:
 
     @rnd.setter
     def rnd(self, value: int) -> None:
-        self.random.state = ucell(int(value))
+        self.random.state = ucell(integer("rnd", "value", value))
 
     @property
     def stepsize(self) -> int:
@@ -43,7 +91,7 @@ class MachineViews:
 
     @stepsize.setter
     def stepsize(self, value: int) -> None:
-        self.plant.stepsize = cell(int(value))
+        self.plant.stepsize = cell(integer("stepsize", "value", value))
 
     @property
     def position(self) -> tuple[int, ...]:
@@ -64,7 +112,7 @@ class MachineViews:
 
     @weights.setter
     def weights(self, value) -> None:
-        array = np.asarray(value)
+        array = integers("weights", "value", value)
         net = self.network
         if array.shape != (net.cells, net.inputs):
             raise ValueError(f"weights must have shape {(net.cells, net.inputs)}")
@@ -81,7 +129,7 @@ class MachineViews:
     def hidden_weights(self, value) -> None:
         if self.hidden is None:
             raise ValueError("hidden_weights needs a hidden layer (hidden=1..32)")
-        array = np.asarray(value)
+        array = integers("hidden_weights", "value", value, floats=self.arith.is_float)
         layer = self.hidden
         if array.shape != (layer.cells, layer.inputs):
             raise ValueError(f"hidden_weights must have shape {(layer.cells, layer.inputs)}")
