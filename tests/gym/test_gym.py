@@ -20,6 +20,7 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 from asn import Machine  # noqa: E402
 from asn.gym import ENV_ID, ASNAgent, ManipulatorEnv, ManipulatorVectorEnv  # noqa: E402
+from asn.gym.vector import MAX_NUM_ENVS, check_num_envs  # noqa: E402
 
 README = Path(__file__).resolve().parents[2] / "docs" / "GYM.md"
 
@@ -636,6 +637,27 @@ def test_vector_bad_resets(call, message):
 def test_bad_num_envs():
     with pytest.raises(ValueError, match="num_envs must be an integer in 1"):
         ManipulatorVectorEnv(0)
+
+
+@pytest.mark.parametrize("num_envs", [10**7, MAX_NUM_ENVS + 1])
+def test_num_envs_past_what_fits_in_memory_is_refused_in_one_line(num_envs):
+    with pytest.raises(ValueError) as raised:
+        gymnasium.make_vec(ENV_ID, num_envs=num_envs, vectorization_mode="vector_entry_point")
+    message = str(raised.value)
+    assert "\n" not in message
+    assert message.startswith(f"num_envs must be at most {MAX_NUM_ENVS:,} (about 2,048 bytes")
+    assert message.endswith(f"GiB), not {num_envs}")
+
+
+@pytest.mark.parametrize(
+    ("num_envs", "taken"), [(1, True), (MAX_NUM_ENVS, True), (np.int64(3), True), (True, False)]
+)
+def test_num_envs_up_to_the_cap_are_taken(num_envs, taken):
+    if taken:
+        assert check_num_envs(num_envs) == num_envs
+    else:
+        with pytest.raises(ValueError, match="an integer in 1..1048576, not True"):
+            check_num_envs(num_envs)
 
 
 # -- the agent: Appendix A through agent and environment --------------------------

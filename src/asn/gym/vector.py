@@ -22,12 +22,32 @@ from asn.gym.env import ManipulatorEnv, check_int_in, draw_start, reset_options,
 
 _AUTORESET_MODES = tuple(AutoresetMode)
 
+ENV_BYTES = 2048
+"""About what one environment holds (measured: its own random generator, its
+columns of the state arrays and of the batched spaces, a step's temporaries)."""
+
+MAX_NUM_ENVS = 2**20
+"""The most environments one vector env holds (about 2 GiB at ENV_BYTES each)."""
+
+
+def check_num_envs(num_envs: Any) -> int:
+    """`num_envs` checked: an int in 1..MAX_NUM_ENVS, or one line saying why not."""
+    if isinstance(num_envs, (int, np.integer)) and not isinstance(num_envs, bool):
+        if num_envs > MAX_NUM_ENVS:
+            need = num_envs * ENV_BYTES / 2**30
+            raise ValueError(
+                f"num_envs must be at most {MAX_NUM_ENVS:,} (about {ENV_BYTES:,} bytes an "
+                f"environment: {num_envs:,} would need {need:,.0f} GiB), not {num_envs}"
+            )
+    return check_int_in("num_envs", num_envs, 1, MAX_NUM_ENVS)
+
 
 class ManipulatorVectorEnv(VectorEnv):
     """N :class:`ManipulatorEnv` in int16 arrays, stepped by :mod:`asn.batch.arrays`.
 
     ``ManipulatorVectorEnv(num_envs, *, autoreset_mode=AutoresetMode.NEXT_STEP,
-    max_episode_steps=None, **keywords)``, the keywords those of
+    max_episode_steps=None, **keywords)``, ``num_envs`` at most
+    :data:`MAX_NUM_ENVS` (2**20: more would not fit in memory), the keywords those of
     :class:`ManipulatorEnv`; an episode is truncated after the fewer of
     ``max_steps`` and ``max_episode_steps`` (which ``gymnasium.make_vec``
     passes from the registration: 2,000), as ``gymnasium.make``'s TimeLimit
@@ -65,7 +85,7 @@ class ManipulatorVectorEnv(VectorEnv):
         max_episode_steps: int | None = None,
         **keywords: Any,
     ):
-        self.num_envs = check_int_in("num_envs", num_envs, 1, 2**31 - 1)
+        self.num_envs = check_num_envs(num_envs)
         self.autoreset_mode = _autoreset_mode(autoreset_mode)
         self.metadata = {**self.metadata, "autoreset_mode": self.autoreset_mode}
         self.single = ManipulatorEnv(**keywords)  # validates the keywords
