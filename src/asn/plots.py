@@ -29,6 +29,7 @@ an axis that counts (learning steps) has integer ticks only
 from __future__ import annotations
 
 import io
+import math
 from collections.abc import Callable
 from pathlib import Path
 
@@ -106,6 +107,30 @@ def count_axis(axis) -> None:
     from matplotlib.ticker import MaxNLocator
 
     axis.set_major_locator(MaxNLocator(integer=True))
+
+
+def log_ticks(axis) -> None:
+    """A log (or symlog) axis with labelled minor ticks, all as plain numbers:
+    every one of 2..9 in a view under a decade, 2 and 5 of each decade in a
+    view of up to three, the decades alone past that (not one lone 10^1)."""
+    from matplotlib.ticker import FuncFormatter, LogLocator
+
+    axis.set_minor_locator(LogLocator(base=10, subs=tuple(range(2, 10))))
+    axis.set_major_formatter(FuncFormatter(lambda value, _: f"{value:g}"))
+    axis.set_minor_formatter(FuncFormatter(lambda value, _: minor_label(value, axis)))
+
+
+def minor_label(value: float, axis) -> str:
+    """The label of a minor tick at `value` on a log `axis`, by the decades it shows.
+
+    Below 1 a symlog axis is linear, so its decades are counted from 1.
+    """
+    low, high = sorted(axis.get_view_interval())
+    decades = math.log10(max(high, 1.0) / max(low, 1.0))
+    if value <= 0 or decades > 3:
+        return ""
+    lead = round(value / 10 ** math.floor(math.log10(value)))
+    return f"{value:g}" if decades <= 1 or lead in (2, 5) else ""
 
 
 # == one run =================================================================
@@ -191,6 +216,7 @@ def learning_figure(
         mean = np.convolve(payoff, np.ones(window) / window, mode="valid")
         ax.plot(steps[window - 1 :], mean, color="C0", label=f"mean of {window} steps")
     ax.set_yscale("symlog", linthresh=10)
+    log_ticks(ax.yaxis)
     ax.set(
         xlabel="learning step",
         ylabel="payoff P (sum of squared joint errors)",
@@ -261,6 +287,7 @@ def census_learning_figure(result: dict, reference: int = APPENDIX_A_RND):
     if len(where):
         ax.plot(steps, curve[:, where[0]], color="C3", lw=0.8, label=f"rnd {reference}")
     ax.set_yscale("symlog", linthresh=10)
+    log_ticks(ax.yaxis)
     ax.set(
         xlabel="learning step",
         ylabel="payoff (exact sum of squared errors)",
@@ -336,24 +363,77 @@ def curves_figure(document: dict, title: str, styles: list[tuple[str, str]] | No
     its own colour, or the (colour, line style) of `styles`), with its
     quartiles shaded; the legend outside the axes."""
     from matplotlib.figure import Figure
-    from matplotlib.ticker import MaxNLocator
 
     fig = Figure(figsize=(8, 4.5), layout="constrained")
     ax = fig.add_subplot()
     curves = document["curves"]
     styles = styles or line_styles(len(curves))
     for (name, curve), (colour, style) in zip(curves.items(), styles, strict=True):
-        steps = [curve["every"] * (i + 1) for i in range(len(curve["median"]))]
-        ax.fill_between(steps, curve["q25"], curve["q75"], color=colour, alpha=0.12)
-        ax.plot(steps, curve["median"], color=colour, linestyle=style, label=name)
-    ax.set_yscale("symlog", linthresh=1)
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        _curve(ax, curve, colour, style, name)
+    _distance_axes(ax)
     ax.set(
-        xlabel="learning step",
         ylabel="distance to the goal (median, quartiles)",
         title=f"{title}, {document['states']:,} RND states",
     )
     ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    return fig
+
+
+def _curve(ax, curve: dict, colour, style: str, name: str) -> None:
+    """One curve: its median as a line, its quartiles shaded."""
+    steps = [curve["every"] * (i + 1) for i in range(len(curve["median"]))]
+    ax.fill_between(steps, curve["q25"], curve["q75"], color=colour, alpha=0.12)
+    ax.plot(steps, curve["median"], color=colour, linestyle=style, label=name)
+
+
+def _distance_axes(ax) -> None:
+    """Distance on a symlog axis (linear within 1 of zero) labelled at 1, 2, 5 of
+    each decade; learning steps as integers."""
+    from matplotlib.ticker import MaxNLocator
+
+    ax.set_yscale("symlog", linthresh=1)
+    log_ticks(ax.yaxis)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_xlabel("learning step")
+
+
+ARITHMETIC_STYLES = {"fixed": "-", "float": "--"}
+"""The line style of each arithmetic where panels or colours name the rest."""
+
+
+def panels_figure(
+    document: dict, title: str, panel_of: Callable[[dict], str], key: str, *, share: bool = True
+):
+    """Small multiples: a panel per group of rows (``panel_of(row)``), in each a
+    curve per row, one colour per ``row[key]`` across the panels and one line
+    style per arithmetic (fixed solid, float dashed); panels share their axes
+    (their step axis only, without `share`).
+    A row's curve is ``curves["KEY, ARITHMETIC"]``, or ``curves[KEY]`` where the
+    document ran one arithmetic."""
+    from matplotlib.figure import Figure
+
+    rows, curves = document["rows"], document["curves"]
+    panels = list(dict.fromkeys(panel_of(row) for row in rows))
+    names = list(dict.fromkeys(str(row[key]) for row in rows))
+    palette = dict(zip(names, colours(len(names)), strict=True))
+    columns = min(4, len(panels))
+    lines = -(-len(panels) // columns)
+    fig = Figure(figsize=(3.2 * columns + 2.2, 2.6 * lines + 0.8), layout="constrained")
+    grid = fig.subplots(lines, columns, sharex=True, sharey=share, squeeze=False)
+    for ax, panel in zip(grid.flat, panels, strict=False):
+        for row in (row for row in rows if panel_of(row) == panel):
+            name, kind = str(row[key]), row.get("arithmetic")
+            curve = curves.get(f"{name}, {kind}") or curves[name]  # one arithmetic: the name
+            label = ", ".join(part for part in (name if name != panel else "", kind) if part)
+            _curve(ax, curve, palette[name], ARITHMETIC_STYLES.get(kind, "-"), label)
+        _distance_axes(ax)
+        ax.set_title(panel, fontsize="small")
+        ax.legend(fontsize="xx-small", loc="upper right")
+        ax.label_outer()
+    for ax in grid.flat[len(panels) :]:
+        ax.set_visible(False)
+    fig.supylabel("distance to the goal (median, quartiles)", fontsize="small")
+    fig.suptitle(f"{title}, {document['states']:,} RND states")
     return fig
 
 
@@ -378,19 +458,43 @@ def frozen_figure(document: dict, key: str, title: str):
     fig = Figure(figsize=(8, 4.5), layout="constrained")
     ax = fig.add_subplot()
     rows = document["rows"]
-    names = [str(row[key]) + (f" @ {tuple(row['goal'])}" if "goal" in row else "") for row in rows]
     d = [row["frozen_distance"] if "frozen_distance" in row else row["distance"] for row in rows]
     median = [x["median"] for x in d]
     low = [x["median"] - x["q25"] for x in d]
     high = [x["q75"] - x["median"] for x in d]
-    ax.barh(range(len(rows)), median, xerr=[low, high], color="C0", alpha=0.7)
-    ax.set_yticks(range(len(rows)), names, fontsize="small")
+    kinds = [row.get("arithmetic") for row in rows]
+    shade = [BAR_COLOURS.get(kind, "C0") for kind in kinds]
+    ax.barh(range(len(rows)), median, xerr=[low, high], color=shade, alpha=0.7)
+    ax.set_yticks(range(len(rows)), [bar_label(row, key) for row in rows], fontsize="small")
     ax.invert_yaxis()
+    shown = dict.fromkeys(k for k in kinds if k in BAR_COLOURS)
+    if shown:
+        from matplotlib.patches import Patch
+
+        handles = [Patch(color=BAR_COLOURS[k], alpha=0.7, label=ARITHMETIC_NAMES[k]) for k in shown]
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small")
+    c_said = "" if any("c" in row for row in rows) else "; C 100, the listing's, in every row"
     ax.set(
-        xlabel="final distance, frozen (median; bars: quartiles)",
+        xlabel=f"final distance, frozen (median; bars: quartiles){c_said}",
         title=f"{title}, {document['states']:,} RND states",
     )
     return fig
+
+
+BAR_COLOURS = {"fixed": "C0", "float": "C1"}
+ARITHMETIC_NAMES = {"fixed": "fixed point", "float": "float64"}
+
+
+def bar_label(row: dict, key: str) -> str:
+    """A bar's name: its `key`, its goal, its C and its arithmetic, as the row has them.
+
+    >>> bar_label({"encoder": "boxes 4", "c": 69, "arithmetic": "float"}, "encoder")
+    'boxes 4, C 69, float'
+    """
+    parts = [str(row[key]) + (f" @ {tuple(row['goal'])}" if "goal" in row else "")]
+    parts += [f"C {row['c']}"] if "c" in row else []
+    parts += [row["arithmetic"]] if row.get("arithmetic") and key != "arithmetic" else []
+    return ", ".join(parts)
 
 
 def goal_figures(document: dict) -> dict:
@@ -428,23 +532,40 @@ def representation_styles(document: dict) -> list[tuple[str, str]]:
 
 
 def critic_figures(document: dict) -> dict:
-    """critic-curves.png and critic-frozen.png, each row named by its
-    condition and arithmetic."""
-    rows = [_critic_named(row) for row in document["rows"]]
-    return _critic({**document, "rows": rows})
+    """critic-curves.png, a panel per condition (fixed solid, float dashed), and
+    critic-frozen.png, each bar named by its condition and arithmetic."""
+    title = "infrequent evaluation and the critic"
+    return {
+        "critic-curves.png": panels_figure(
+            document, title, lambda row: row["condition"], "condition"
+        ),
+        "critic-frozen.png": frozen_figure(document, "condition", title),
+    }
 
 
-_critic = curves_and_frozen("critic", "condition", "infrequent evaluation and the critic")
+def _condition(row: dict) -> str:
+    return row["condition"]
 
 
-def _critic_named(row: dict) -> dict:
-    """The row, its condition followed by its arithmetic where it has one."""
-    kind = row.get("arithmetic")
-    return {**row, "condition": f"{row['condition']}, {kind}"} if kind else row
+def actuator_figures(document: dict) -> dict:
+    """actuator-curves.png, the acceleration in a panel of its own (its fixed-point
+    runs wrap and drift thousands away, which would flatten the rest), and
+    actuator-frozen.png."""
+    title = "actuator modes"
+    return {
+        "actuator-curves.png": panels_figure(
+            document, title, _actuator_panel, "actuator", share=False
+        ),
+        "actuator-frozen.png": frozen_figure(document, "actuator", title),
+    }
 
 
-actuator_figures = curves_and_frozen("actuator", "actuator", "actuator modes")
-"""actuator-curves.png and actuator-frozen.png."""
+def _actuator_panel(row: dict) -> str:
+    """The acceleration's panel, or the one of every other actuator."""
+    if str(row["actuator"]).startswith("accel"):
+        return "acceleration"
+    return "increment, variable and velocity"
+
 
 arithmetic_figures = curves_and_frozen("arithmetic", "arithmetic", "fixed point against float64")
 """arithmetic-curves.png and arithmetic-frozen.png."""
@@ -452,12 +573,9 @@ arithmetic_figures = curves_and_frozen("arithmetic", "arithmetic", "fixed point 
 
 def layers_figures(document: dict) -> dict:
     """layers-reached.png and layers-frozen.png."""
-    rows = [{**row, "network": _layers_label(row)} for row in document["rows"]]
     return {
         "layers-reached.png": reached_figure(document),
-        "layers-frozen.png": frozen_figure(
-            {**document, "rows": rows}, "network", "the obstacle task"
-        ),
+        "layers-frozen.png": frozen_figure(document, "network", "the obstacle task"),
     }
 
 
@@ -530,6 +648,7 @@ def pole_figure(result: dict):
         ax.axhline(block["cap"], color="grey", linewidth=0.8, label="perfect")
         if task == "bsa83":
             ax.set_yscale("log")
+            log_ticks(ax.yaxis)
         ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_xlabel("TRIALS (a point per bin of 5)")
         ax.set_ylabel("TIME STEPS UNTIL FAILURE (mean of runs)")

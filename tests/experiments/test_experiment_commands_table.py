@@ -257,10 +257,13 @@ def test_frozen_figure():
     (ax,) = fig.axes
     bars = ax.patches
     assert [b.get_width() for b in bars] == [2.0, 6.0]  # the medians, every row
-    assert [t.get_text() for t in ax.get_yticklabels()] == ["a", "b @ (1, 2, 3)"]
+    # each bar says its arithmetic (here "a" and "b", as _names gives every key)
+    assert [t.get_text() for t in ax.get_yticklabels()] == ["a, a", "b @ (1, 2, 3), b"]
     assert ax.yaxis_inverted()
     assert ax.get_title() == "things, 2,048 RND states"
-    assert ax.get_xlabel() == "final distance, frozen (median; bars: quartiles)"
+    assert ax.get_xlabel() == (
+        "final distance, frozen (median; bars: quartiles); C 100, the listing's, in every row"
+    )
     (errors,) = [c for c in ax.containers if hasattr(c, "lines") and c.lines[2]]
     segments = errors.lines[2][0].get_segments()
     assert [(s[0][0], s[1][0]) for s in segments] == [(1.0, 4.0), (5.0, 9.0)]
@@ -279,7 +282,7 @@ def test_frozen_figure():
 def test_figure_names_and_titles(module, names):
     figures = getattr(plots, module.EXPERIMENT.figures)(_document())
     assert list(figures) == names
-    titles = {n: f.axes[0].get_title() for n, f in figures.items()}
+    titles = {n: _title(f) for n, f in figures.items()}
     assert all(t.endswith(", 2,048 RND states") for t in titles.values())
     assert len(set(titles.values())) == 1
 
@@ -637,10 +640,15 @@ def test_the_layers_figures_are_named_and_titled():
 # -- each experiment's figure titles and row names ----------------------------------------
 
 
+def _title(fig) -> str:
+    """A figure's title: its one axes', or over small multiples the figure's own."""
+    return fig.get_suptitle() or fig.axes[0].get_title()
+
+
 def _frozen_document(key):
     return {
         "states": 7,
-        "curves": _curves()["curves"],
+        "curves": {"x": _curves()["curves"]["a"]},
         "rows": [
             {key: "x", "built": True, "frozen_distance": {"q25": 1.0, "median": 2.0, "q75": 3.0}}
         ],
@@ -660,7 +668,7 @@ def _frozen_document(key):
 def test_each_figure_is_titled_and_its_rows_named_by_its_key(name, key, title):
     record = importlib.import_module(f"asn.experiments.{name}").EXPERIMENT
     figures = getattr(plots, record.figures)(_frozen_document(key))
-    assert {f.axes[0].get_title() for f in figures.values()} == {f"{title}, 7 RND states"}
+    assert {_title(f) for f in figures.values()} == {f"{title}, 7 RND states"}
     frozen = [f for n, f in figures.items() if n != f"{name}-curves.png"]
     assert [t.get_text() for f in frozen for t in f.axes[0].get_yticklabels()] == ["x"]
 
