@@ -93,6 +93,20 @@ def test_float_hidden_weights_take_fractions_and_fixed_ones_do_not():
         fixed.hidden_weights = half
     with pytest.raises(TypeError, match="'value' must be numbers, not <U1"):
         floating.hidden_weights = np.full(half.shape, "a")
+    for scalar, kind in ((True, "bool"), ("a", "str")):
+        message = f"^hidden_weights\\(\\) argument 'value' must be a number, not {kind}$"
+        with pytest.raises(TypeError, match=message):
+            floating.hidden_weights = scalar
+    with pytest.raises(ValueError, match="must have shape"):  # a number, of the wrong shape
+        floating.hidden_weights = 0.5
+    assert floating.hidden_weights.tolist() == half.tolist()
+
+
+@pytest.mark.parametrize(("n", "steps"), [(0, 1), (-5, 1), (1, 1), (2, 2)])
+def test_steps_runs_at_least_one_step(n, steps):
+    m = Machine()
+    m.steps(n)
+    assert m.nsteps == steps
 
 
 class _Lacking:

@@ -30,13 +30,12 @@ def integer(function: str, name: str | int, value: Any) -> int:
     return int(value)
 
 
-def real(function: str, name: str | int, value: Any) -> Any:
-    """`value` as a number (int or float), or a TypeError naming the argument; no bool."""
+def real(function: str, name: str | int, value: Any) -> None:
+    """A TypeError naming the argument unless `value` is a number (int or float; no bool)."""
     if isinstance(value, bool) or not isinstance(value, Real):
         raise TypeError(
             f"{function}() argument {_named(name)} must be a number, not {_kind(value)}"
         )
-    return value
 
 
 def integers(function: str, name: str, values: Any, *, floats: bool = False) -> np.ndarray:
