@@ -650,13 +650,21 @@ def test_num_envs_past_what_fits_in_memory_is_refused_in_one_line(num_envs):
 
 
 @pytest.mark.parametrize(
-    ("num_envs", "taken"), [(1, True), (MAX_NUM_ENVS, True), (np.int64(3), True), (True, False)]
+    ("num_envs", "taken"),
+    [
+        (1, True),
+        (MAX_NUM_ENVS, True),
+        (np.int64(3), True),
+        (True, False),
+        (1.5e7, False),
+        ("x", False),
+    ],
 )
 def test_num_envs_up_to_the_cap_are_taken(num_envs, taken):
     if taken:
         assert check_num_envs(num_envs) == num_envs
     else:
-        with pytest.raises(ValueError, match="an integer in 1..1048576, not True"):
+        with pytest.raises(ValueError, match=f"an integer in 1..1048576, not {num_envs!r}$"):
             check_num_envs(num_envs)
 
 
