@@ -126,8 +126,24 @@ def test_log_axes_label_minor_ticks(name):
 MINOR_LABELS = [
     ((2.5, 25.0), ["3", "20"]),  # a decade or less: every one of 2..9
     ((1.0, 800.0), ["2", "20", "50", "500"]),  # up to three decades: 2 and 5
-    ((1.0, 50_000.0), []),  # past three decades: the decades alone
+    ((1.0, 1000.0), ["2", "20", "50", "500"]),  # three decades, still 2 and 5
+    ((1.0, 5000.0), []),  # past three decades: the decades alone
 ]
+
+
+def test_the_ticks_are_every_unit_of_a_decade_and_plain_numbers():
+    from matplotlib.figure import Figure
+
+    ax = Figure().add_subplot()
+    ax.set_yscale("log")
+    plots.log_ticks(ax.yaxis)
+    ax.set_ylim(1.0, 800.0)
+    minor = set(ax.yaxis.get_minorticklocs().round(6))
+    assert {2.0, 9.0, 20.0, 90.0, 200.0} <= minor and not {1.0, 10.0, 100.0} & minor
+    ax.figure.draw_without_rendering()
+    assert [t.get_text() for t in ax.yaxis.get_majorticklabels()][1:4] == ["1", "10", "100"]
+    ax.set_ylim(0.1, 8.0)
+    assert plots.minor_label(0.5, ax.yaxis) == "0.5"
 
 
 @pytest.mark.parametrize(("limits", "labelled"), MINOR_LABELS)
