@@ -126,6 +126,7 @@ def test_log_axes_label_minor_ticks(name):
 MINOR_LABELS = [
     ((2.5, 25.0), ["3", "20"]),  # a decade or less: every one of 2..9
     ((1.0, 800.0), ["2", "20", "50", "500"]),  # up to three decades: 2 and 5
+    ((1.0, 30.0), ["2", "20"]),  # a decade and a half: 2 and 5, not 3
     ((1.0, 1000.0), ["2", "20", "50", "500"]),  # three decades, still 2 and 5
     ((1.0, 5000.0), []),  # past three decades: the decades alone
 ]
@@ -174,6 +175,7 @@ def test_the_critic_curves_are_a_panel_per_condition():
     fig = plots.critic_figures(CRITIC)["critic-curves.png"]
     visible = [ax for ax in fig.axes if ax.get_visible()]
     assert len(visible) == 12
+    assert visible[0].get_subplotspec().get_gridspec().get_geometry() == (3, 4)
     assert [ax.get_title() for ax in visible] == CONDITIONS
     assert fig.get_suptitle() == "infrequent evaluation and the critic, 5 RND states"
     for ax in visible:
