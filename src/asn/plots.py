@@ -417,7 +417,7 @@ def panels_figure(
     names = list(dict.fromkeys(str(row[key]) for row in rows))
     palette = dict(zip(names, colours(len(names)), strict=True))
     columns = min(4, len(panels))
-    lines = -(-len(panels) // columns)
+    lines = (len(panels) + columns - 1) // columns
     fig = Figure(figsize=(3.2 * columns + 2.2, 2.6 * lines + 0.8), layout="constrained")
     grid = fig.subplots(lines, columns, sharex=True, sharey=share, squeeze=False)
     for ax, panel in zip(grid.flat, panels, strict=False):
@@ -428,7 +428,8 @@ def panels_figure(
             _curve(ax, curve, palette[name], ARITHMETIC_STYLES.get(kind, "-"), label)
         _distance_axes(ax)
         ax.set_title(panel, fontsize="small")
-        ax.legend(fontsize="xx-small", loc="upper right")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize="xx-small", loc="upper right")
         ax.label_outer()
     for ax in grid.flat[len(panels) :]:
         ax.set_visible(False)
