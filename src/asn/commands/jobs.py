@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
 import json
 import os
 import sys
@@ -114,6 +115,10 @@ def executor_for(address: str | None) -> Iterator[Executor | None]:
         from distributed import Client
     except ImportError:
         raise JobError("dask is not installed: pip install 'asn[dask]'", 2) from None
+    # A Client that failed to start is freed by the garbage collector, and its
+    # finaliser stops its event loop under a lock; run inside the next Client's
+    # start (two jobs in one process), it deadlocks. Collect it first.
+    gc.collect()
     try:
         client = Client(address, timeout=CONNECT_TIMEOUT)
     except ValueError as error:
