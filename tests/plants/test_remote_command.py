@@ -175,6 +175,8 @@ def test_a_bad_token_file_is_one_line(content, message, tmp_path, capsys):
     ],
 )
 def test_an_absurd_url_number_for_the_shell_is_one_line(url, said):
+    if url.startswith("gcode:"):
+        pytest.importorskip("serial")  # without pyserial, that line is the missing extra's
     done = subprocess.run(
         [sys.executable, "-m", "asn", "--plant", url],
         input="BYE\n",
