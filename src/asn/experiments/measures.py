@@ -95,14 +95,15 @@ def bootstrap_interval(
     data = np.asarray(values, dtype=float)
     if data.size == 0:
         raise ValueError("an interval needs at least one value")
+    rows = _draws(np.random.default_rng(seed), data.shape[-1], resamples)
+    return _percentiles(_estimates(data, rows, statistic), level)
+
+
+def _draws(rng: np.random.Generator, count: int, resamples: int) -> np.ndarray:
+    """(resamples, count) indices below `count` drawn with replacement from `rng`."""
     if resamples < 1:
         raise ValueError(f"resamples must be at least 1, not {resamples}")
-    count = data.shape[-1]
-    rows = np.random.default_rng(seed).integers(0, count, size=(resamples, count))
-    estimates = _estimates(data, rows, statistic)
-    tail = (1.0 - level) / 2.0
-    low, high = np.quantile(estimates, [tail, 1.0 - tail])
-    return float(low), float(high)
+    return rng.integers(0, count, size=(resamples, count))
 
 
 BLOCK = 256
@@ -396,11 +397,8 @@ def paired_difference(
     rows = block_rows(a.shape[-1], found.block, resamples, seed)
     estimates = _estimates(a, rows, statistic) - _estimates(b, rows, statistic)
     difference = float(statistic(a.reshape(-1)) - statistic(b.reshape(-1)))
-    low, high = _widened(difference, _percentiles(estimates, level), found.widen)
     return {
-        "difference": difference,
-        "interval": [low, high],
-        "differ": bool(low > 0 or high < 0),
+        **_contrast(difference, _widened(difference, _percentiles(estimates, level), found.widen)),
         "n": found.n,
         "n_effective": round(found.n_effective, 1),
         "block": found.block,
@@ -421,11 +419,17 @@ def _clusters(values, clusters) -> tuple[np.ndarray, list[np.ndarray]]:
     return data, [np.flatnonzero(which == k) for k in range(names.size)]
 
 
-def _placement_draws(count: int, resamples: int, seed: int) -> np.ndarray:
-    """(resamples, count) placements drawn with replacement, seeded."""
-    if resamples < 1:
-        raise ValueError(f"resamples must be at least 1, not {resamples}")
-    return np.random.default_rng(seed).integers(0, count, size=(resamples, count))
+def _placement_resamples(members: list[np.ndarray], resamples: int, seed: int):
+    """Each resample's value indices: as many placements as there are, drawn
+    with replacement from a seeded generator, every value of each."""
+    for row in _draws(np.random.default_rng(seed), len(members), resamples):
+        yield np.concatenate([members[k] for k in row])
+
+
+def _contrast(difference: float, interval: tuple[float, float]) -> dict:
+    """A difference's "difference", "interval" and "differ" (the interval excludes 0)."""
+    low, high = interval
+    return {"difference": difference, "interval": [low, high], "differ": bool(low > 0 or high < 0)}
 
 
 def cluster_interval(
@@ -449,9 +453,8 @@ def cluster_interval(
     {'estimate': 3.0, 'interval': [1.0, 5.0], 'clusters': 2}
     """
     data, members = _clusters(values, clusters)
-    picks = _placement_draws(len(members), resamples, seed)
     estimates = np.array(
-        [statistic(data[np.concatenate([members[k] for k in row])]) for row in picks]
+        [statistic(data[chosen]) for chosen in _placement_resamples(members, resamples, seed)]
     )
     return {
         "estimate": float(statistic(data)),
@@ -487,18 +490,16 @@ def cluster_difference(
     if a.shape != b.shape:
         raise ValueError(f"paired values need equal shapes, not {a.shape} and {b.shape}")
     _, members = _clusters(a, clusters)
-    picks = _placement_draws(len(members), resamples, seed)
-    estimates = []
-    for row in picks:
-        chosen = np.concatenate([members[k] for k in row])
-        estimates.append(statistic(a[chosen]) - statistic(b[chosen]))
-    low, high = _percentiles(np.array(estimates), level)
+    estimates = np.array(
+        [
+            statistic(a[chosen]) - statistic(b[chosen])
+            for chosen in _placement_resamples(members, resamples, seed)
+        ]
+    )
     each_a = [float(statistic(a[m])) for m in members]
     each_b = [float(statistic(b[m])) for m in members]
     return {
-        "difference": float(statistic(a) - statistic(b)),
-        "interval": [low, high],
-        "differ": bool(low > 0 or high < 0),
+        **_contrast(float(statistic(a) - statistic(b)), _percentiles(estimates, level)),
         "lower_in": int(sum(x < y for x, y in zip(each_a, each_b, strict=True))),
         "clusters": len(members),
         "sign_test_p": paired_sign_test(each_a, each_b),
@@ -531,19 +532,14 @@ def unpaired_difference(
     b = np.asarray(second, dtype=float).reshape(-1)
     if a.size == 0 or b.size == 0:
         raise ValueError("an unpaired difference needs values on both sides")
-    if resamples < 1:
-        raise ValueError(f"resamples must be at least 1, not {resamples}")
     rng = np.random.default_rng(seed)
-    rows_a = rng.integers(0, a.size, size=(resamples, a.size))
-    rows_b = rng.integers(0, b.size, size=(resamples, b.size))
+    rows_a = _draws(rng, a.size, resamples)
+    rows_b = _draws(rng, b.size, resamples)
     estimates = np.array(
         [statistic(a[x]) - statistic(b[y]) for x, y in zip(rows_a, rows_b, strict=True)]
     )
-    low, high = _percentiles(estimates, level)
     return {
-        "difference": float(statistic(a) - statistic(b)),
-        "interval": [low, high],
-        "differ": bool(low > 0 or high < 0),
+        **_contrast(float(statistic(a) - statistic(b)), _percentiles(estimates, level)),
         "mann_whitney_p": mann_whitney(a, b),
         "n": [int(a.size), int(b.size)],
     }
