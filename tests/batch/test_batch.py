@@ -17,30 +17,21 @@ from support.lanes1982 import (
     STEPS,
     batch_states,
     configurations,
+    configured_batch,
     scalar_machine,
     scalar_state,
+    scalar_twin,
 )
 
 
 def test_a_thousand_configurations_equal_the_scalar_machine():
     cfg = configurations(seed=1982)
-    b = Batch(
-        cfg["rnd"],
-        cfg["start"],
-        cfg["goal"],
-        cfg["c"],
-        cfg["std"],
-        cfg["stepsize"],
-        r=cfg["r"],
-        chunk=BLOCK,
-    )
+    b = configured_batch(cfg)
     b.steps(STEPS)
     got = batch_states(b)
     wrapped = 0
     for i in range(len(b)):
-        m = scalar_machine(
-            *(cfg[k][i] for k in ("rnd", "start", "goal", "c", "std", "stepsize", "r"))
-        )
+        m = scalar_twin(cfg, i)
         m.steps(STEPS)
         assert got[i] == scalar_state(m), f"machine {i}"
         error = np.array(m.position) - np.array(m.goal)
@@ -52,22 +43,11 @@ def test_a_thousand_configurations_equal_the_scalar_machine():
 def test_long_runs_stay_equal_to_the_scalar_machine():
     """The 25-step table above, over a whole session's length for a few blocks."""
     cfg = configurations(seed=2500, blocks=2)
-    b = Batch(
-        cfg["rnd"],
-        cfg["start"],
-        cfg["goal"],
-        cfg["c"],
-        cfg["std"],
-        cfg["stepsize"],
-        r=cfg["r"],
-        chunk=BLOCK,
-    )
+    b = configured_batch(cfg)
     b.steps(2500)
     got = batch_states(b)
     for i in range(len(b)):
-        m = scalar_machine(
-            *(cfg[k][i] for k in ("rnd", "start", "goal", "c", "std", "stepsize", "r"))
-        )
+        m = scalar_twin(cfg, i)
         m.steps(2500)
         assert got[i] == scalar_state(m), f"machine {i}"
 

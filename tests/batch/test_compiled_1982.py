@@ -16,22 +16,13 @@ from asn.batch.lane1982 import Lane1982
 from asn.cells import compiled
 from asn.census import APPENDIX_A, Session, run_session
 from support.compiled_lanes import ISAS, RECORD, assert_equal, built
-from support.lanes1982 import BLOCK, configurations
+from support.lanes1982 import BLOCK, configurations, configured_batch
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 def batch_of(cfg, chunk=BLOCK):
-    return lambda: Batch(
-        cfg["rnd"],
-        cfg["start"],
-        cfg["goal"],
-        cfg["c"],
-        cfg["std"],
-        cfg["stepsize"],
-        r=cfg["r"],
-        chunk=chunk,
-    )
+    return lambda: configured_batch(cfg, chunk)
 
 
 # -- equality on random configurations ---------------------------------------------

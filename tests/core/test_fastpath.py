@@ -15,66 +15,13 @@ import pytest
 from asn import CartesianManipulator, Machine
 from asn.cells import star_slash_signed
 from asn.core import fastpath
-
-CELL = (-32768, 32767)
-
-
-@contextlib.contextmanager
-def general_path():
-    """Machine.steps with the fused step switched off."""
-    applies = fastpath.applies
-    fastpath.applies = lambda m: False
-    try:
-        yield
-    finally:
-        fastpath.applies = applies
-
-
-def whole_state(m, out):
-    net = m.network
-    return dict(
-        rnd=m.rnd,
-        p=m.p,
-        pold=m.pold,
-        r=m.r,
-        nsteps=m.nsteps,
-        c=m.c,
-        std=m.std,
-        w=net.w,
-        x=net.x,
-        s=net.s,
-        y=net.y,
-        yold=net.yold,
-        exps=m.exps,
-        position=m.position,
-        last=m.last_position,
-        goal=m.goal,
-        stepsize=m.stepsize,
-        longv=m.longv,
-        text=out.getvalue(),
-    )
-
-
-def _cell_or(rng, near):
-    return rng.randint(*CELL) if rng.random() < 0.25 else rng.randint(-near, near)
+from support.fastpath import general_path, machine_of, random_machine, whole_state
 
 
 def random_config(rng):
-    far = rng.random() < 0.3  # far out the payoff wraps
-    start = [rng.randint(*CELL) if far else rng.randint(-120, 120) for _ in range(3)]
     return dict(
-        rnd=rng.randrange(65536),
-        c=_cell_or(rng, 300),
-        std=_cell_or(rng, 400),
-        stepsize=rng.choice([1, 1, 2, -1, 7, rng.randint(*CELL)]),
-        goal=[_cell_or(rng, 100) for _ in range(3)],
-        start=start,
-        weights=[[_cell_or(rng, 200) for _ in range(6)] for _ in range(3)]
-        if rng.random() < 0.3
-        else None,
+        random_machine(rng),
         mode=rng.choice(["short", "very_short", "very_short", "silent_long"]),
-        r=rng.randint(*CELL),
-        nsteps=rng.choice([0, 32760, rng.randint(*CELL)]),
         runs=[rng.randint(1, 60) for _ in range(rng.randint(1, 3))],
         exps=rng.random() < 0.2,
     )
@@ -82,17 +29,11 @@ def random_config(rng):
 
 def run(cfg, *, general):
     out = io.StringIO()
-    m = Machine(cfg["rnd"], c=cfg["c"], std=cfg["std"], out=out)
+    m = machine_of(cfg, out)
     if cfg["mode"] == "silent_long":
         m.out = None  # LONG with nowhere to print
     else:
         getattr(m, cfg["mode"])()
-    m.stepsize = cfg["stepsize"]
-    m.set_goal(*cfg["goal"])
-    m.move_to(*cfg["start"])
-    m.r, m.nsteps = cfg["r"], cfg["nsteps"]
-    if cfg["weights"] is not None:
-        m.weights = cfg["weights"]
     with general_path() if general else contextlib.nullcontext():
         for k, n in enumerate(cfg["runs"]):
             if cfg["exps"] and k == 1:  # an exponent changed while learning

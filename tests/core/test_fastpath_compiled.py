@@ -16,21 +16,10 @@ import pytest
 from asn import Machine
 from asn.cells import compiled
 from asn.core import fastpath
+from support.fastpath import appendix_session, general_path, machine_of, random_machine, whole_state
 
-CELL = (-32768, 32767)
 BUILT = compiled.load() is not None
 needs_build = pytest.mark.skipif(not BUILT, reason="the compiled step is not built here")
-
-
-@contextlib.contextmanager
-def general_path():
-    """Machine.steps with the fused step switched off: word by word."""
-    applies = fastpath.applies
-    fastpath.applies = lambda m: False
-    try:
-        yield
-    finally:
-        fastpath.applies = applies
 
 
 @pytest.fixture
@@ -47,46 +36,9 @@ def calls(monkeypatch):
     return seen
 
 
-def whole_state(m, out):
-    net = m.network
-    return dict(
-        rnd=m.rnd,
-        p=m.p,
-        pold=m.pold,
-        r=m.r,
-        nsteps=m.nsteps,
-        c=m.c,
-        std=m.std,
-        w=net.w,
-        x=net.x,
-        s=net.s,
-        y=net.y,
-        position=m.position,
-        last=m.last_position,
-        goal=m.goal,
-        stepsize=m.stepsize,
-        text=out.getvalue(),
-    )
-
-
-def _cell_or(rng, near):
-    return rng.randint(*CELL) if rng.random() < 0.25 else rng.randint(-near, near)
-
-
 def random_config(rng):
-    far = rng.random() < 0.3  # far out the payoff wraps
     return dict(
-        rnd=rng.randrange(65536),
-        c=_cell_or(rng, 300),
-        std=_cell_or(rng, 400),
-        stepsize=rng.choice([1, 1, 2, -1, 7, rng.randint(*CELL)]),
-        goal=[_cell_or(rng, 100) for _ in range(3)],
-        start=[rng.randint(*CELL) if far else rng.randint(-120, 120) for _ in range(3)],
-        weights=[[_cell_or(rng, 200) for _ in range(6)] for _ in range(3)]
-        if rng.random() < 0.3
-        else None,
-        r=rng.randint(*CELL),
-        nsteps=rng.choice([0, 32760, rng.randint(*CELL)]),
+        random_machine(rng),
         # silent runs of 0 (a step), 1, a few, many; a printed run between some
         runs=[
             (
@@ -100,13 +52,7 @@ def random_config(rng):
 
 def run(cfg, *, general):
     out = io.StringIO()
-    m = Machine(cfg["rnd"], c=cfg["c"], std=cfg["std"], out=out)
-    m.stepsize = cfg["stepsize"]
-    m.set_goal(*cfg["goal"])
-    m.move_to(*cfg["start"])
-    m.r, m.nsteps = cfg["r"], cfg["nsteps"]
-    if cfg["weights"] is not None:
-        m.weights = cfg["weights"]
+    m = machine_of(cfg, out)
     with general_path() if general else contextlib.nullcontext():
         for n, mode in cfg["runs"]:
             if mode == "silent":  # LONG with nowhere to print
@@ -133,23 +79,12 @@ def test_compiled_silent_steps_equal_the_word_by_word_machine(seed, calls):
 def test_every_instruction_set_steps_the_appendix_session(isa, monkeypatch, calls):
     monkeypatch.setenv("ASN_ISA", isa)
 
-    def session():
-        m = Machine(45974)
-        m.r = 13
-        m.move_to(10, 10, 10)
-        m.init()
-        m.steps(2000)
-        m.c = m.std = 0
-        for start in [(50, 20, -70), (-80, 5, -65), (10, 70, -55), (60, 60, 60), (70, -2, -55)]:
-            m.move_to(*start)
-            m.steps(100)
-        return m
-
-    m = session()
+    starts = [(50, 20, -70), (-80, 5, -65), (10, 70, -55), (60, 60, 60), (70, -2, -55)]
+    m = appendix_session(starts)
     assert (m.position, m.nsteps) == ((0, 3, -3), 2500)
     assert calls == [2000, 100, 100, 100, 100, 100]
     with general_path():
-        assert whole_state(m, io.StringIO()) == whole_state(session(), io.StringIO())
+        assert whole_state(m, io.StringIO()) == whole_state(appendix_session(starts), io.StringIO())
 
 
 def _start(**changes):

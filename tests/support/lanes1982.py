@@ -33,6 +33,19 @@ def scalar_machine(rnd, start, goal, c, std, stepsize, r=0) -> Machine:
     return m
 
 
+def configured_batch(cfg: dict, chunk: int = BLOCK) -> Batch:
+    """The Batch of :func:`configurations`' machines `cfg`, `chunk` machines a chunk."""
+    names = ("rnd", "start", "goal", "c", "std", "stepsize")
+    return Batch(*(cfg[k] for k in names), r=cfg["r"], chunk=chunk)
+
+
+def scalar_twin(cfg: dict, i: int) -> Machine:
+    """Machine `i` of :func:`configurations`' `cfg`, as the scalar machine."""
+    return scalar_machine(
+        *(cfg[k][i] for k in ("rnd", "start", "goal", "c", "std", "stepsize", "r"))
+    )
+
+
 def scalar_state(m: Machine) -> dict:
     return {
         "position": list(m.position),
