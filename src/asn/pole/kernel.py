@@ -45,6 +45,9 @@ from asn.pole.agents import BLOCK, CAP, FIXED_LEARNERS, LEARNERS, PoleError, che
 
 THREADS = 2  # the compiled runs go two at a time unless told otherwise
 
+Lanes = Callable[[str, Sequence[int], int, int, str], np.ndarray]
+"""The numpy lanes' form: (learner, seeds, trials, cap, arithmetic) -> lengths."""
+
 _KERNEL: ModuleType | None = None
 _TRIED = False
 
@@ -102,14 +105,23 @@ def run_compiled(
     *,
     workers: int | None = None,
     done: Callable[[], None] | None = None,
+    lanes: Lanes | None = None,
 ) -> np.ndarray:
     """:func:`run_batch` through the C kernel, `workers` runs at a time (default
-    :data:`THREADS`); `done()` after each run; PoleError without the kernel.
+    :data:`THREADS`); `done()` after each run. Without the kernel, the numpy
+    `lanes` (:func:`asn.pole.runs.run_batch`) where given, `done()` once a run
+    after them; PoleError where not.
 
     The fixed arithmetic is the ASE learners' only (the baselines are float).
     """
     check(learner, len(seeds), trials, cap)
     lib = load()
+    if lib is None and lanes is not None:
+        lengths = lanes(learner, seeds, trials, cap, arithmetic)
+        for _ in seeds:
+            if done is not None:
+                done()
+        return lengths
     if lib is None:
         raise PoleError("the compiled pole kernel is not built in this installation")
     fixed = arithmetic == "fixed" and learner in FIXED_LEARNERS

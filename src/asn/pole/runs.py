@@ -16,7 +16,8 @@ compiled path when it can, the numpy lanes otherwise.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import functools
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -76,31 +77,14 @@ def _record(lengths, trial, steps, done, terminal, cap) -> None:
     done |= capped | (trial >= lengths.shape[1])
 
 
-def run(
-    learner: str,
-    seeds: Sequence[int],
-    trials: int,
-    cap: int = CAP,
-    arithmetic: str = "float",
-    *,
-    workers: int | None = None,
-    done: Callable[[], None] | None = None,
-) -> np.ndarray:
-    """Steps until failure (runs, trials): compiled where it can be, numpy lanes otherwise.
+run = functools.partial(pole_kernel.run_compiled, lanes=run_batch)
+"""Steps until failure (runs, trials): compiled where it can be, numpy lanes otherwise.
 
-    Each run stops at its `trials`-th failure or when one trial lasts `cap`
-    steps (its later trials then count `cap`), which is enough for both of
-    :func:`summarise`'s measures.
-    """
-    if pole_kernel.load() is not None:
-        return pole_kernel.run_compiled(
-            learner, seeds, trials, cap, arithmetic, workers=workers, done=done
-        )
-    lengths = run_batch(learner, seeds, trials, cap, arithmetic)
-    for _ in seeds:
-        if done is not None:
-            done()
-    return lengths
+Called as :func:`asn.pole.kernel.run_compiled` is (learner, seeds, trials,
+cap, arithmetic; workers=, done=). Each run stops at its `trials`-th
+failure or when one trial lasts `cap` steps (its later trials then count
+`cap`), which is enough for both of :func:`summarise`'s measures.
+"""
 
 
 def run_scalar(
