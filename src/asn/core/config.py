@@ -212,6 +212,17 @@ def _int(name: str, word: str, least: int, greatest: int, help: str) -> Option:
     return Option(name, word, help, bounds=(least, greatest))
 
 
+def _choice(name: str, choices: tuple[str, ...], help: str, names: str = "") -> Option:
+    """A choice whose word is its name in capitals (critic_kind: CRITIC-KIND) and
+    whose constants are `names` (words apart) or else its choices in capitals."""
+    words = tuple(names.split()) or tuple(_capitals(choice) for choice in choices)
+    return Option(name, _capitals(name), help, choices=choices, names=words)
+
+
+def _capitals(name: str) -> str:
+    return name.upper().replace("_", "-")
+
+
 OPTIONS: tuple[Option, ...] = (
     _int("joints", "JOINTS", 1, MAX_JOINTS, "linear joints, one cell each"),
     _int("boxes", "NUM-BOXES", 1, 2 * RANGE, "intervals per joint (BOXES)"),
@@ -230,47 +241,22 @@ OPTIONS: tuple[Option, ...] = (
     _int("critic_trace", "CRITIC-TRACE", 0, 99, "the critic's input trace decay, hundredths"),
     _int("hidden", "HIDDEN", 0, MAX_HIDDEN, "hidden ASN elements under the output cells"),
     _int("step_cost", "STEP-COST", 0, 100, "-R of an AT-GOAL step neither at the goal nor out"),
-    Option(
-        "encoder",
-        "ENCODER",
-        "how a position becomes inputs",
-        choices=ENCODERS,
-        names=("RAMPS", "BOXES", "TILES"),
-    ),
-    Option(
+    _choice("encoder", ENCODERS, "how a position becomes inputs"),
+    _choice(
         "actuator",
-        "ACTUATOR",
+        ACTUATORS,
         "how the outputs move the arm",
-        choices=ACTUATORS,
-        names=("INCREMENT", "VARIABLE-INCREMENT", "VELOCITY", "ACCELERATION"),
+        "INCREMENT VARIABLE-INCREMENT VELOCITY ACCELERATION",
     ),
-    Option(
-        "arithmetic",
-        "ARITHMETIC",
-        "16-bit cells or float64",
-        choices=ARITHMETICS,
-        names=("FIXED", "FLOAT"),
+    _choice("arithmetic", ARITHMETICS, "16-bit cells or float64"),
+    _choice(
+        "evaluation", EVALUATIONS, "what R a step learns from", "EVERY-STEP EVERY-K AT-GOAL DELAYED"
     ),
-    Option(
-        "evaluation",
-        "EVALUATION",
-        "what R a step learns from",
-        choices=EVALUATIONS,
-        names=("EVERY-STEP", "EVERY-K", "AT-GOAL", "DELAYED"),
-    ),
-    Option(
-        "critic_kind",
-        "CRITIC-KIND",
-        "BSA83's ACE, or the payoff critic (with the critic on)",
-        choices=CRITIC_KINDS,
-        names=("ACE", "PAYOFF"),
-    ),
-    Option(
+    _choice("critic_kind", CRITIC_KINDS, "BSA83's ACE, or the payoff critic (with the critic on)"),
+    _choice(
         "critic_encoder",
-        "CRITIC-ENCODER",
+        CRITIC_ENCODERS,
         "the payoff critic's inputs: the ASN's, or its own coding",
-        choices=CRITIC_ENCODERS,
-        names=("INPUTS", "BOXES", "TILES"),
     ),
 )
 """Every option but the obstacle (a box, set by !OBSTACLE), in HELP-OPTIONS' order."""
