@@ -71,6 +71,12 @@ def test_every_panel_shares_the_step_axis_and_the_distance_axis_only_when_shared
     assert all(first.get_shared_y_axes().joined(first, ax) == share for ax in others)
 
 
+def test_panels_share_both_axes_unless_told():
+    fig = plots.panels_figure(_document(3), "T", lambda row: row["panel"], "name")
+    first = fig.axes[0]
+    assert all(first.get_shared_y_axes().joined(first, ax) for ax in fig.axes[1:])
+
+
 def test_every_panel_has_the_symlog_distance_axis_and_integer_steps():
     fig = _figure(_document(5))
     for ax in _visible(fig):

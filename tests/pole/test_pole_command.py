@@ -177,6 +177,21 @@ def test_without_the_kernel_the_numpy_lanes_run(monkeypatch):
 
 
 @pytest.mark.skipif(pole_kernel.load() is None, reason="the extension is not built")
+def test_with_the_kernel_run_takes_the_compiled_path(monkeypatch):
+    compiled = pole_kernel._compiled_run
+    seen = []
+
+    def counted(lib, code, learner, seed, trials, cap):
+        seen.append(seed)
+        return compiled(lib, code, learner, seed, trials, cap)
+
+    monkeypatch.setattr(pole_kernel, "_compiled_run", counted)
+    lengths = pole_runs.run("ase-ace", [3, 1], 5, 300, workers=1)
+    assert seen == [3, 1]
+    assert (lengths == pole_runs.run_batch("ase-ace", [3, 1], 5, 300)).all()
+
+
+@pytest.mark.skipif(pole_kernel.load() is None, reason="the extension is not built")
 @pytest.mark.parametrize("workers", [1, 3])
 def test_the_kernel_s_runs_land_in_their_own_rows_whatever_the_threads(workers):
     seeds = [4, 0, 9, 2]
