@@ -260,3 +260,13 @@ def test_states_takes_a_count_all_or_a_list():
 
     assert states([7, 9, 45974]).tolist() == [7, 9, 45974]
     assert len(states(None)) == 65536 and 45974 in states(5).tolist()
+
+
+def test_an_interval_is_two_thousand_resamples_unless_told():
+    """The printed intervals are 2000 resamples; one fewer or more moves them."""
+    data = np.random.default_rng(11).normal(size=40)
+    assert bootstrap_interval(data, np.mean) == bootstrap_interval(data, np.mean, resamples=2000)
+    for other in (1999, 2001):
+        assert bootstrap_interval(data, np.mean) != bootstrap_interval(
+            data, np.mean, resamples=other
+        )
