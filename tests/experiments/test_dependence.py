@@ -332,3 +332,12 @@ def test_the_paired_difference_orders_the_states_along_the_cycle():
     assert got == paired_difference(a[:, order], b[:, order], seed=1982)
     assert got["n"] == 64 and got["difference"] == pytest.approx(a.mean() - b.mean())
     assert got["interval"] != paired_difference(a, b)["interval"]  # in value order
+
+
+def test_a_paired_difference_resamples_the_states_of_every_run():
+    """(runs, states): the states are the last axis, one run is the states' row."""
+    rng = np.random.default_rng(4)
+    a, b = rng.normal(size=12), rng.normal(size=12)
+    assert paired_difference(a[None, :], b[None, :]) == paired_difference(a, b)
+    low, high = paired_difference(a[None, :], b[None, :])["interval"]
+    assert low < high  # the states resampled, not the one run
