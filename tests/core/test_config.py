@@ -97,7 +97,12 @@ def test_is_1982(options, is_1982):
             "tilings, tiles, goal_inputs, actuator, max_step, speed_limit, "
             "arithmetic, evaluation, eval_every, goal_radius, delay, trace, "
             "critic, beta, gamma, critic_trace, hidden, obstacle, critic_kind, "
-            "critic_encoder, step_cost",
+            "critic_encoder, step_cost, noise",
+        ),
+        ({"noise": "independent"}, "noise 'independent' needs arithmetic 'float'"),
+        (
+            {"noise": "numpy", "arithmetic": "float"},
+            "noise must be one of 'lcg', 'independent', not 'numpy'",
         ),
         ({"hidden": 33}, "hidden must be an integer in 0..32, not 33"),
         ({"hidden": -1}, "hidden must be an integer in 0..32, not -1"),
@@ -200,6 +205,7 @@ def test_a_save_dictionary_round_trips_through_json(options):
         "critic_kind",
         "critic_encoder",
         "step_cost",
+        "noise",
     }
 
 

@@ -19,6 +19,7 @@ from asn.words.vocabulary import AsnForth
 NEEDS = {
     "critic_kind": "1 CRITIC !",
     "critic_encoder": "1 CRITIC ! 1 CRITIC-KIND !",
+    "noise": "FLOAT ARITHMETIC !",
 }
 
 
@@ -144,6 +145,7 @@ OPTIONS (n WORD ! changes one, zeroing the network; 1982 defaults):
   EVALUATION     EVERY-STEP         one of EVERY-STEP EVERY-K AT-GOAL DELAYED
   CRITIC-KIND    ACE                one of ACE PAYOFF
   CRITIC-ENCODER INPUTS             one of INPUTS BOXES TILES
+  NOISE          LCG                one of LCG INDEPENDENT
   OBSTACLE       NONE               lo1 hi1 .. lon hin !OBSTACLE, or NO-OBSTACLE
 """
 

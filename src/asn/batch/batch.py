@@ -19,7 +19,10 @@ that STEPSIZE after ``set_goal(*goal[k])`` and ``move_to(*start[k])``.
 A lane copies its machines' columns of the batch's arrays in and out
 (:meth:`Batch.array`): ``pos vel goal w x s y rnd p pold r c std stepsize``,
 the hidden layer's ``hw hx hs hy`` and the learning arrays ``trace_e
-trace_he critic_v critic_xbar delay_queue``, machines on the last axis.
+trace_he critic_v critic_xbar delay_queue``, machines on the last axis;
+with ``noise="independent"`` the float lanes also read ``noise_key`` and
+``noise_count``, each run's stream (:mod:`asn.cells.noise`), keyed by the
+RND it was made with as a Machine's is.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ from asn.batch import arrays
 from asn.batch.general import FixedLane, FloatHiddenLane, FloatLane, HiddenLane
 from asn.batch.lane1982 import CHUNK, Lane1982
 from asn.cells import N_STATES, cell, do_count
+from asn.cells.noise import stream_keys
 from asn.core.config import Config
 from asn.core.views import integer, integers
 
@@ -176,6 +180,8 @@ class Batch:
         self.float = config.arithmetic == "float"
         kind = _F64 if self.float else _I16
         self._rnd = (np.broadcast_to(np.asarray(rnd, dtype=np.int64), (n,)) & (N_STATES - 1)).copy()
+        self._noise_key = stream_keys(self._rnd)  # each run's stream (noise="independent")
+        self._noise_count = np.zeros(n, np.int64)
         self._c, self._std, self._stepsize = (arrays.cells(v, n) for v in (c, std, stepsize))
         self._goal = np.broadcast_to(goal, (n, joints)).T.astype(_I16)
         self._pos = np.zeros((joints, n), kind)

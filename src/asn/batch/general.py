@@ -21,7 +21,8 @@ the goal stays put during it.
 ``arithmetic="float"`` follows :mod:`asn.core.config`'s "The float variant":
 positions, velocities, X, S, W, P, POLD and R in float64; the noise
 g = (DIST - 400) * 1.22 * STD / 10**4 from the same DIST draws of the same
-RND (so RND moves as in fixed arithmetic); sums over inputs in index order.
+RND (so RND moves as in fixed arithmetic), or with ``noise="independent"``
+each run's own stream (:mod:`asn.cells.noise`); sums over inputs in index order.
 
 Another ``evaluation``, ``trace`` or the ``critic`` (:mod:`asn.core.evaluation`)
 run in :mod:`asn.batch.evaluation`, on the batch's arrays ``trace_e`` (cells,
@@ -38,6 +39,7 @@ import numpy as np
 from asn.batch import arrays
 from asn.batch import evaluation as batch_evaluation
 from asn.cells import cell
+from asn.cells import noise as noise_source
 from asn.core import encoders
 from asn.core.evaluation import reads
 
@@ -159,14 +161,18 @@ class FixedLane(arrays.LaneArrays):
 class FloatLane(arrays.LaneArrays):
     """Up to CHUNK machines of a float batch: "The float variant" of asn.core.config."""
 
+    noise_key: np.ndarray  # each run's stream (asn.cells.noise), read with noise="independent"
+    noise_count: np.ndarray
+
     def __init__(self, b: Batch, lo: int, hi: int):
         self.config = b.config
-        _take(self, b, (*_LANE_ARRAYS, *_LEARNED), lo, hi)
+        _take(self, b, (*_LANE_ARRAYS, *_LEARNED, *_NOISE), lo, hi)
         self.rate = self.c / 1e4  # CEXP -4
         self.float, self.head, self.start = True, 0, b.nsteps
+        self.streams = b.config.noise == "independent"
 
     def store(self, b: Batch, lo: int, hi: int) -> None:
-        for name in ("pos", "vel", "w", "x", "s", "y", "rnd", "p", "pold", "r", *_LEARNED):
+        for name in ("pos", "vel", "w", "x", "s", "y", "rnd", "p", "pold", "r", *_LEARNED, *_NOISE):
             b.array(name)[..., lo:hi] = getattr(self, name)
         b.array("delay_queue")[:, lo:hi] = np.roll(
             self.delay_queue, -self.head, axis=0
@@ -200,9 +206,16 @@ class FloatLane(arrays.LaneArrays):
             total = total + w[:, i] * x[i]
         noise = np.empty_like(total)
         for j in range(w.shape[0]):
-            noise[j] = (dist[self.rnd] - 400) * 1.22 * self.std / 1e4
+            drawn = dist[self.rnd] if not self.streams else self._stream_dist()
+            noise[j] = (drawn - 400) * 1.22 * self.std / 1e4
             self.rnd = after[self.rnd]
         return total, total + noise
+
+    def _stream_dist(self) -> np.ndarray:
+        """Each run's next DIST from its own stream (``noise="independent"``)."""
+        drawn = noise_source.stream_dists(self.noise_key, self.noise_count)
+        self.noise_count += 1
+        return drawn
 
     def _reinf(self, reading: bool) -> None:
         """REINF: R = POLD - P, or asn.core.evaluation's R with its options."""
@@ -223,6 +236,8 @@ class FloatLane(arrays.LaneArrays):
 
 _LEARNED = ("trace_e", "trace_he", "critic_v", "critic_xbar", "delay_queue")
 """asn.batch.evaluation's arrays."""
+_NOISE = ("noise_key", "noise_count")
+"""Each run's stream (asn.cells.noise), which the float lanes draw from with noise="independent"."""
 _LANE_ARRAYS = (
     *("pos", "vel", "goal", "w", "x", "s", "y", "rnd", "p", "pold", "r"),
     *("c", "std", "stepsize"),

@@ -62,6 +62,12 @@ The options (every one defaults to 1982)
   ``tilings`` and ``tiles``; only the payoff critic has its own.
 - ``step_cost`` (0..100, default 0): R on a step of the "goal" evaluation
   that ends neither at the goal nor outside is -step_cost.
+- ``noise`` (default ``"lcg"``, the listing's): where the float variant's
+  DIST comes from. ``"lcg"`` is block 303's, from RND; ``"independent"``
+  is a stream per run keyed by the RND the machine is made with
+  (:mod:`asn.cells.noise`: the same sum of eight `100 CHOOSE`, RND moving
+  as ever), so that runs from different states share no noise. It needs
+  ``arithmetic="float"``.
 
 An impossible combination raises ValueError with one line naming the
 argument and its allowed values; so does a configuration whose input count
@@ -135,6 +141,7 @@ from dataclasses import dataclass, fields
 from numbers import Integral
 from typing import Any
 
+from asn.cells.noise import NOISE_SOURCES
 from asn.core.actuators import ACTUATOR_FORMS
 from asn.core.encoders import ENCODER_FORMS, RANGE
 
@@ -147,6 +154,7 @@ __all__ = [
     "ACTUATORS",
     "ARITHMETICS",
     "EVALUATIONS",
+    "NOISES",
     "MAX_JOINTS",
     "RANGE",
     "CELL_MIN",
@@ -159,6 +167,7 @@ ARITHMETICS = ("fixed", "float")
 EVALUATIONS = ("every-step", "every", "goal", "delayed")
 CRITIC_KINDS = ("ace", "payoff")
 CRITIC_ENCODERS = ("inputs", "boxes", "tiles")
+NOISES = tuple(NOISE_SOURCES)  # ("lcg", "independent"): asn.cells.noise's table
 PREDICTED_EVALUATIONS = ("every-step", "every")
 """The schedules the payoff critic goes with: those whose readings are P."""
 MAX_JOINTS = 8
@@ -272,6 +281,13 @@ OPTIONS: tuple[Option, ...] = (
         choices=CRITIC_ENCODERS,
         names=("INPUTS", "BOXES", "TILES"),
     ),
+    Option(
+        "noise",
+        "NOISE",
+        "float's DIST: the listing's RND, or a stream per run",
+        choices=NOISES,
+        names=("LCG", "INDEPENDENT"),
+    ),
 )
 """Every option but the obstacle (a box, set by !OBSTACLE), in HELP-OPTIONS' order."""
 
@@ -315,11 +331,14 @@ class Config:
     critic_kind: str = "ace"
     critic_encoder: str = "inputs"
     step_cost: int = 0
+    noise: str = "lcg"
 
     def __post_init__(self):
         self._check()
         self._check_layers()
         self._check_critic()
+        if self.noise != "lcg" and self.arithmetic != "float":
+            raise ValueError(f"noise {self.noise!r} needs arithmetic 'float'")
 
     # -- validation, in one place -----------------------------------------
     def _check(self) -> None:
@@ -534,5 +553,6 @@ _LISTING_FIELDS = (
     "arithmetic",
     "hidden",
     "obstacle",
+    "noise",
 )
 """The options whose defaults are the 1982 program (the others size or tune an option)."""

@@ -33,6 +33,9 @@ arm there, or sends a driver's plant the moves. With ``arithmetic="float"``
 the network is a :class:`~asn.core.network.FloatNetwork`, the arm a
 :class:`~asn.core.plant.FloatArm`, and P, POLD and R are floats: the
 machine picks its arithmetic once (:mod:`asn.core.arithmetic`) and asks it.
+Its random source is the ``noise`` option's (:data:`asn.cells.noise.NOISE_SOURCES`):
+block 303's RND, or with ``noise="independent"`` a stream keyed by the RND
+the machine is made with.
 
 This module holds the step and the words; the Python API's views are
 :mod:`asn.core.views` (a base class of :class:`Machine`), SAVE, RESTORE and
@@ -50,12 +53,14 @@ reconfiguring :mod:`asn.core.persistence`.
 
 from __future__ import annotations
 
+import copy
 import inspect
 from collections.abc import Callable, Sequence
 from numbers import Integral, Real
 from typing import TextIO
 
-from asn.cells import Random, cell
+from asn.cells import cell
+from asn.cells.noise import NOISE_SOURCES
 from asn.core import arithmetic, fastpath, layers, persistence, printing
 from asn.core.actuators import actuator_of, block
 from asn.core.config import Config
@@ -117,7 +122,7 @@ class Machine(MachineViews):
             )
         self.config = config
         self.arith = arithmetic.for_config(config)
-        self.random = Random(rnd)
+        self.random = NOISE_SOURCES[config.noise](rnd)
         self.exps = Exponents()
         self.plant = plant if plant is not None else _arm(config)
         _check_plant(self.plant, config)
@@ -425,7 +430,7 @@ class Machine(MachineViews):
         """Everything a step changes in the machine (not the plant)."""
         net = self.network
         return (
-            self.random.state,
+            copy.copy(self.random),  # RND, and a stream's count
             self.p,
             self.pold,
             self.r,
@@ -445,7 +450,7 @@ class Machine(MachineViews):
     def _restore(self, saved: tuple) -> None:
         net = self.network
         (
-            self.random.state,
+            self.random,
             self.p,
             self.pold,
             self.r,
