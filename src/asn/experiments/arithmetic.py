@@ -21,6 +21,7 @@ from asn.experiments.common import (
     curve_summary,
     effect_text,
     figure_table,
+    in_arithmetics,
     p_text,
     session_summary,
     sessions,
@@ -37,13 +38,15 @@ SESSION = APPENDIX_A
 """Appendix A's session: learning checkpoints 1,000 and 2,000, five frozen runs."""
 
 
-def run(count=None, *, arithmetic: str = "both", **job) -> dict:
+def run(count=None, *, arithmetic: str = "both", noise: str = "lcg", **job) -> dict:
     """The experiment over `count` states (all 65,536 if None; or a list of
-    states); it compares both arithmetics, so `arithmetic` is "both"."""
+    states); it compares both arithmetics, so `arithmetic` is "both".
+    `noise` is the float runs' (:mod:`asn.cells.noise`); fixed point draws
+    the listing's RND."""
     if arithmetic != "both":
         raise ValueError("the arithmetic experiment compares both arithmetics (--arithmetic both)")
     rnds = states(count)
-    configs = [Config(arithmetic=a) for a in ARITHMETICS]
+    configs = [config for _, config in in_arithmetics([Config()], "both", noise)]
     fixed, floating = sessions(configs, rnds, session=SESSION, curve_every=CURVE_EVERY, **job)
     rows = [
         {"arithmetic": a, **session_summary(r, SESSION)}
@@ -52,6 +55,7 @@ def run(count=None, *, arithmetic: str = "both", **job) -> dict:
     return {
         "experiment": "arithmetic",
         "states": int(len(rnds)),
+        "noise": noise,
         "session": SESSION.as_dict(),
         "rows": rows,
         "paired": paired(fixed, floating),
@@ -95,6 +99,8 @@ def format_table(document: dict, wide: bool = False) -> str:
     steps = document["session"]["learn_steps"]
     effect = p.get("learned")
     lead = "" if effect is None else f"float - fixed, mean d@{steps[-1]}: {effect_text(effect)}; "
+    if document.get("noise") == "independent":
+        lead = "float's noise: a stream per run, fixed's the listing's RND; " + lead
     told = lead + (
         f"state by state after {steps[-1]:,} steps: float closer "
         f"{p['float_closer']:.0%}{_share_interval(p)}, farther {p['float_farther']:.0%}, level "

@@ -20,7 +20,8 @@ every machine's run depends only on its own RND state.
   headline figure with its 95% bootstrap interval over the states and the
   perfect controller's bound beside it (:mod:`asn.experiments.measures`);
 - :func:`arithmetics`: `--arithmetic fixed|float|both` as the arithmetics
-  run, each configuration in each (:func:`in_arithmetics`).
+  run, each configuration in each (:func:`in_arithmetics`), the float ones
+  with `--noise lcg|independent`'s noise (:func:`with_noise`).
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ import numpy as np
 from asn.batch import Batch
 from asn.census import APPENDIX_A, Session, frozen_runs, learn, period
 from asn.census.runners import DEFAULT_CHUNK, Task, chunk_states, execute, run_task, states
-from asn.core.config import ARITHMETICS, Config
+from asn.core.config import ARITHMETICS, NOISES, Config
 from asn.experiments.measures import (
     bootstrap_interval,
     evidence,
@@ -59,6 +60,8 @@ __all__ = [
     "ARITHMETIC_CHOICES",
     "arithmetics",
     "in_arithmetics",
+    "NOISES",
+    "with_noise",
     "session_bound",
     "interval",
 ]
@@ -85,10 +88,30 @@ def arithmetics(choice: str) -> tuple[str, ...]:
     return ARITHMETICS if choice == "both" else (choice,)
 
 
-def in_arithmetics(configs: Sequence[Config], choice: str) -> list[tuple[str, Config]]:
+def in_arithmetics(
+    configs: Sequence[Config], choice: str, noise: str = "lcg"
+) -> list[tuple[str, Config]]:
     """Each configuration in each arithmetic of `choice`, the arithmetic
-    varying slowest: (arithmetic, configuration) pairs."""
-    return [(a, config.replace(arithmetic=a)) for a in arithmetics(choice) for config in configs]
+    varying slowest: (arithmetic, configuration) pairs; the float ones
+    draw `noise` (:func:`with_noise`)."""
+    return [
+        (a, with_noise(config.replace(arithmetic=a), noise))
+        for a in arithmetics(choice)
+        for config in configs
+    ]
+
+
+def with_noise(config: Config, noise: str) -> Config:
+    """`config` drawing `noise` if it is float; fixed point keeps the listing's RND.
+
+    >>> with_noise(Config(arithmetic="float"), "independent").noise
+    'independent'
+    >>> with_noise(Config(), "independent").noise
+    'lcg'
+    """
+    if noise not in NOISES:
+        raise ValueError(f"noise must be {' or '.join(NOISES)}, not {noise!r}")
+    return config.replace(noise=noise) if config.arithmetic == "float" else config
 
 
 def options_of(config: Config) -> dict[str, Any]:

@@ -2,11 +2,13 @@
 
 The shared options, in one place: `--count N` or `--rnds SPEC` (census's:
 N states spread over 0..65535, or the states named; each experiment states
-its default count), `--arithmetic fixed|float|both`, `--wide` (the long
-table; the default fits 80 columns), `--json [PATH]` (atomically, through
-:mod:`asn.files`), `--plot DIR` (PNG figures, DIR made if missing, each path
-printed; needs matplotlib), `--workers W`, `--chunk N`, `--scheduler ADDR`
-(a Dask cluster) and `--no-progress`. Running, the Dask client, progress
+its default count), `--arithmetic fixed|float|both`, `--noise
+lcg|independent` (the float runs' noise: the listing's RND, or a stream per
+run, :mod:`asn.cells.noise`; offered where the library's run takes `noise`),
+`--wide` (the long table; the default fits 80 columns), `--json [PATH]`
+(atomically, through :mod:`asn.files`), `--plot DIR` (PNG figures, DIR made
+if missing, each path printed; needs matplotlib), `--workers W`, `--chunk
+N`, `--scheduler ADDR` (a Dask cluster) and `--no-progress`. Running, the Dask client, progress
 and the JSON are :mod:`asn.commands.jobs`'; a bad option, or a figure that
 cannot be written, is one line on stderr.
 """
@@ -23,7 +25,7 @@ from pathlib import Path
 from asn.commands.arguments import positive_int, state_count, state_spec
 from asn.commands.jobs import JobError, add_run_arguments, make_folder, run_job
 from asn.experiments import Experiment
-from asn.experiments.common import ARITHMETIC_CHOICES, DEFAULT_CHUNK, states
+from asn.experiments.common import ARITHMETIC_CHOICES, DEFAULT_CHUNK, NOISES, states
 from asn.files import FileWriteError
 
 Figures = Callable[[dict], dict]
@@ -37,6 +39,7 @@ def add_arguments(
     `experiment` (the library's run) gives --arithmetic's default in its help."""
     add_state_arguments(parser, default_count)
     add_arithmetic_argument(parser, experiment)
+    add_noise_argument(parser, experiment)
     parser.add_argument(
         "--workers", type=positive_int, metavar="W", help="local processes (default: every core)"
     )
@@ -68,6 +71,17 @@ def add_arithmetic_argument(
         "--arithmetic",
         choices=ARITHMETIC_CHOICES,
         help=f"16-bit cells, float64 or both, side by side ({arithmetic_default(experiment)})",
+    )
+
+
+def add_noise_argument(parser: argparse.ArgumentParser, experiment: Callable | None) -> None:
+    """--noise lcg|independent, where the library's `experiment` takes `noise`."""
+    if experiment is None or not takes(experiment, "noise"):
+        return
+    parser.add_argument(
+        "--noise",
+        choices=NOISES,
+        help="float's noise: the listing's RND, or a stream per run (default: lcg)",
     )
 
 
@@ -104,10 +118,14 @@ def takes(function: Callable, name: str) -> bool:
 
 
 def shared_options(args: argparse.Namespace, experiment: Callable) -> dict:
-    """The shared options the library function takes: arithmetic, if asked.
+    """The shared options the library function takes: arithmetic and noise, if asked.
 
     An experiment whose library runs fixed point only refuses a float run.
     """
+    return {**_arithmetic_option(args, experiment), **_noise_option(args, experiment)}
+
+
+def _arithmetic_option(args: argparse.Namespace, experiment: Callable) -> dict:
     arithmetic = getattr(args, "arithmetic", None)
     if arithmetic is None:
         return {}
@@ -116,6 +134,12 @@ def shared_options(args: argparse.Namespace, experiment: Callable) -> dict:
     if arithmetic != "fixed":
         raise JobError(f"--arithmetic {arithmetic}: this experiment runs in fixed point only", 2)
     return {}
+
+
+def _noise_option(args: argparse.Namespace, experiment: Callable) -> dict:
+    """{"noise": ...} when --noise is given (it is offered only where the library takes it)."""
+    noise = getattr(args, "noise", None)
+    return {} if noise is None else {"noise": noise}
 
 
 def table_of(table: Callable[..., str], document: dict, args: argparse.Namespace) -> str:
