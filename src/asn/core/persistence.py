@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING, TextIO
 
 from asn.cells import cell
+from asn.cells.noise import Stream
 from asn.core import layers
 from asn.core.config import Config
 from asn.core.network import Exponents
@@ -57,7 +58,15 @@ def to_dict(m: Machine) -> dict:
         a=list(net.a),
         learning=m.learning.to_dict() if m.learning is not None else None,
         hidden=None if m.hidden is None else layers.layer_state(m.hidden),
+        stream=_stream(m.random),
     )
+
+
+def _stream(random) -> dict | None:
+    """A noise stream's key and count (asn.cells.noise), or None: the listing's RND."""
+    if not isinstance(random, Stream):
+        return None
+    return {"key": random.key, "count": random.count}
 
 
 def from_dict(
@@ -96,6 +105,8 @@ def from_dict(
         m.learning.load(fields["learning"])
     if m.hidden is not None:
         layers.set_layer_state(m.hidden, fields["hidden"])
+    if fields["stream"] is not None:
+        m.random.key, m.random.count = fields["stream"]["key"], fields["stream"]["count"]
     return m
 
 

@@ -18,7 +18,10 @@ inputs), "v" and "xbar" (the critic's weights and input traces), "queue"
 (the delayed R's, oldest first), each empty when unused. With
 ``arithmetic="float"`` the algorithm's values (W X S Y YOLD a, P POLD R,
 the position and velocity, and "learning"'s) are JSON numbers of at most
-REAL_MAX in magnitude (NaN and the infinities are refused).
+REAL_MAX in magnitude (NaN and the infinities are refused). With
+``noise="independent"`` "stream" holds the noise stream's "key" and
+"count" (:mod:`asn.cells.noise`), so a restored machine draws on where it
+left off.
 
 A machine on a driver's plant (:mod:`asn.remote`) writes the same file: its
 network, variables and RND, and the position, goal and STEPSIZE the plant
@@ -86,6 +89,7 @@ def machine_to_dict(
     a: list | None = None,
     learning: dict | None = None,
     hidden: dict | None = None,
+    stream: dict | None = None,
 ) -> dict:
     """The file's JSON object for a machine's plain values.
 
@@ -108,6 +112,8 @@ def machine_to_dict(
         data["learning"] = {name: learning[name] for name in LEARNING if name in learning}
     if hidden is not None:
         data["hidden"] = dict(hidden)
+    if stream is not None:
+        data["stream"] = dict(stream)
     return data
 
 
@@ -240,7 +246,19 @@ def machine_from_dict(
     else:
         _check("learning" not in data, "field 'learning' belongs to another configuration")
     fields["hidden"] = _hidden(data, config, values)
+    fields["stream"] = _stream(data, config)
     return fields
+
+
+def _stream(data: dict, config: Config) -> dict | None:
+    """The noise stream's key and count ("stream"), checked; None with the listing's RND."""
+    if config.noise == "lcg":
+        _check("stream" not in data, "field 'stream' needs noise='independent'")
+        return None
+    stream: Any = data.get("stream")
+    _check(isinstance(stream, dict), "field 'stream' must hold the noise stream's key and count")
+    _check(set(stream) == {"key", "count"}, "field 'stream' must name key, count")
+    return {"key": _int(stream, "key", 0, 2**64 - 1), "count": _int(stream, "count", 0, 2**63 - 1)}
 
 
 def _hidden(data: dict, config: Config, values) -> dict | None:
