@@ -85,3 +85,8 @@ def test_neighbouring_states_share_no_noise():
 
 def test_the_table_names_both_sources():
     assert NOISE_SOURCES == {"lcg": Random, "independent": Stream}
+
+
+def test_a_stream_starts_from_appendix_as_rnd_by_default():
+    assert Stream().state == Random().state == 45974
+    assert Stream().key == stream_key(45974)
