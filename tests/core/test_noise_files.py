@@ -54,6 +54,7 @@ def _file(**changes):
         ({"stream": {"key": -1, "count": 0}}, "field 'key' must be an integer in 0.."),
         ({"stream": {"key": 2**64, "count": 0}}, "field 'key' must be an integer in 0.."),
         ({"stream": {"key": 1, "count": -1}}, "field 'count' must be an integer in 0.."),
+        ({"stream": {"key": 1, "count": 2**63}}, "field 'count' must be an integer in 0.."),
         ({"stream": {"key": 1, "count": 1.0}}, "field 'count' must be an integer in 0.."),
     ],
 )
@@ -74,3 +75,9 @@ def test_a_missing_stream_is_refused():
     del data["stream"]
     with pytest.raises(StateFileError, match="^field 'stream' must hold"):
         Machine.from_dict(data)
+
+
+@pytest.mark.parametrize("key, count", [(2**64 - 1, 0), (0, 2**63 - 1), (5, 0)])
+def test_a_stream_at_its_bounds_is_taken(key, count):
+    m = Machine.from_dict(_file(stream={"key": key, "count": count}))
+    assert (m.random.key, m.random.count) == (key, count)
