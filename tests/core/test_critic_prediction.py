@@ -176,7 +176,7 @@ def test_the_critic_weights_survive_save_and_restore(tmp_path):
         (dict(critic_kind="td"), "critic_kind must be one of 'ace', 'payoff', not 'td'"),
         (
             dict(critic_encoder="cmac"),
-            "critic_encoder must be one of 'inputs', 'boxes', 'tiles', not 'cmac'",
+            "critic_encoder must be one of 'inputs', 'boxes', 'tiles', 'quadratic', not 'cmac'",
         ),
     ],
 )

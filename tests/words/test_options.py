@@ -137,13 +137,13 @@ OPTIONS (n WORD ! changes one, zeroing the network; 1982 defaults):
   CRITIC-TRACE   80    0..99: the critic's input trace decay, hundredths
   HIDDEN         0     0..32: hidden ASN elements under the output cells
   STEP-COST      0     0..100: -R of an AT-GOAL step neither at the goal nor out
-  ENCODER        RAMPS              one of RAMPS BOXES TILES
+  ENCODER        RAMPS              one of RAMPS BOXES TILES QUADRATIC
   ACTUATOR       INCREMENT          one of INCREMENT VARIABLE-INCREMENT VELOCITY
                                     ACCELERATION
   ARITHMETIC     FIXED              one of FIXED FLOAT
   EVALUATION     EVERY-STEP         one of EVERY-STEP EVERY-K AT-GOAL DELAYED
   CRITIC-KIND    ACE                one of ACE PAYOFF
-  CRITIC-ENCODER INPUTS             one of INPUTS BOXES TILES
+  CRITIC-ENCODER INPUTS             one of INPUTS BOXES TILES QUADRATIC
   OBSTACLE       NONE               lo1 hi1 .. lon hin !OBSTACLE, or NO-OBSTACLE
 """
 
@@ -163,7 +163,7 @@ def test_help_options_shows_the_values_in_80_columns():
         "  STEP-COST      12    0..100: -R of an AT-GOAL step neither at the goal nor out",
         "  CRITIC         1     0 or 1: the adaptive critic's R (BSA83)",
         "  CRITIC-KIND    PAYOFF             one of ACE PAYOFF",
-        "  CRITIC-ENCODER BOXES              one of INPUTS BOXES TILES",
+        "  CRITIC-ENCODER BOXES              one of INPUTS BOXES TILES QUADRATIC",
         "  ACTUATOR       VELOCITY           one of INCREMENT VARIABLE-INCREMENT VELOCITY",
     ):
         assert line in lines

@@ -22,7 +22,8 @@ The options (every one defaults to 1982)
 - ``encoder``: ``"ramps"`` (block 313's SENSE: two clamped ramps per joint),
   ``"boxes"`` (``boxes`` intervals per joint, 1..200) or ``"tiles"``
   (``tilings`` offset tilings of ``tiles`` tiles per joint, 1..100 and
-  1..200). :mod:`asn.core.encoders` defines each exactly.
+  1..200) or ``"quadratic"`` (u^2, u and 1 per joint, scaled; the payoff
+  is linear in them). :mod:`asn.core.encoders` defines each exactly.
 - ``goal_inputs`` (default False): the goal encoded by the same encoder and
   appended to the inputs (section 2.1's moving goal).
 - ``actuator``: ``"increment"`` (block 313's ACT), ``"variable"`` (the step
@@ -58,8 +59,8 @@ The options (every one defaults to 1982)
   critic, which learns to predict P at the readings and stands in for it
   between them; it needs ``critic=True`` and ``evaluation`` "every-step"
   or "every". ``critic_encoder`` (default ``"inputs"``, the ASN's X):
-  ``"boxes"`` or ``"tiles"`` of the positions, sized by ``boxes``,
-  ``tilings`` and ``tiles``; only the payoff critic has its own.
+  ``"boxes"``, ``"tiles"`` or ``"quadratic"`` of the positions, sized by
+  ``boxes``, ``tilings`` and ``tiles``; only the payoff critic has its own.
 - ``step_cost`` (0..100, default 0): R on a step of the "goal" evaluation
   that ends neither at the goal nor outside is -step_cost.
 
@@ -153,12 +154,12 @@ __all__ = [
     "CELL_MAX",
 ]
 
-ENCODERS = tuple(ENCODER_FORMS)  # ("ramps", "boxes", "tiles"): asn.core.encoders' table
+ENCODERS = tuple(ENCODER_FORMS)  # ("ramps", "boxes", "tiles", ...): asn.core.encoders' table
 ACTUATORS = tuple(ACTUATOR_FORMS)  # increment, variable, velocity, acceleration
 ARITHMETICS = ("fixed", "float")
 EVALUATIONS = ("every-step", "every", "goal", "delayed")
 CRITIC_KINDS = ("ace", "payoff")
-CRITIC_ENCODERS = ("inputs", "boxes", "tiles")
+CRITIC_ENCODERS = ("inputs", "boxes", "tiles", "quadratic")
 PREDICTED_EVALUATIONS = ("every-step", "every")
 """The schedules the payoff critic goes with: those whose readings are P."""
 MAX_JOINTS = 8
@@ -235,7 +236,7 @@ OPTIONS: tuple[Option, ...] = (
         "ENCODER",
         "how a position becomes inputs",
         choices=ENCODERS,
-        names=("RAMPS", "BOXES", "TILES"),
+        names=tuple(name.upper() for name in ENCODERS),
     ),
     Option(
         "actuator",
@@ -270,7 +271,7 @@ OPTIONS: tuple[Option, ...] = (
         "CRITIC-ENCODER",
         "the payoff critic's inputs: the ASN's, or its own coding",
         choices=CRITIC_ENCODERS,
-        names=("INPUTS", "BOXES", "TILES"),
+        names=tuple(name.upper() for name in CRITIC_ENCODERS),
     ),
 )
 """Every option but the obstacle (a box, set by !OBSTACLE), in HELP-OPTIONS' order."""

@@ -1,10 +1,12 @@
-"""Positions become the ASN's inputs: ramps, boxes and tiles, in cells.
+"""Positions become the ASN's inputs: ramps, boxes, tiles and quadratics, in cells.
 
 Ports SENSE's coding and CLAMP (block 313): ``"ramps"`` is block 313's
 encoding exactly. ``"boxes"`` and ``"tiles"`` are the two representations
 the report's section 4 contrasts with it (Michie and Chambers' BOXES,
-Albus' CMAC). The encoder is the only piece that knows both a position and
-an input vector: the network never learns what its inputs mean.
+Albus' CMAC); ``"quadratic"`` is a coding in which the payoff, a sum of
+one-joint squares, is linear (the payoff critic's positive control). The
+encoder is the only piece that knows both a position and an input
+vector: the network never learns what its inputs mean.
 
 Every encoder comes in three forms that compute the same thing:
 a scalar form on plain int cells (one machine, here), an array form on
@@ -39,6 +41,19 @@ The encodings, per joint p (a cell), with RANGE = 100 (block 313's
   0..n-1. Its input is 100 // T; so each joint has exactly T inputs on,
   summing to T * (100 // T) (100 when T divides 100) at every position.
   Tiles with one tiling are boxes.
+- quadratic: with u = p held in -100..100 (saturating, as CLAMP does the
+  ramps), three inputs per joint: `u u 10 */` (u^2/10: 0..1000, 10.00 at
+  the workspace's edge), u (-1.00..1.00) and 100 (1.00). The float form is
+  the same inputs unscaled and untruncated: u^2/1000, u/100 and 1.0. So P
+  = sum (p_i - g_i)^2 = sum u_i^2 - 2 g_i u_i + g_i^2 in the workspace is
+  v . x with v = (1000, -200 g_i, g_i^2) per joint (`v x 100 */` gives u^2
+  to within 10 payoff units, the truncation of u^2/10), every v a cell for
+  goals in the workspace. The scale 10 is the finest power of ten at which
+  every cell holds without wrap over the workspace for the arm's three
+  joints: an input is at most 1000, a joint's |x|^2 in hundredths (the
+  payoff critic's N, :mod:`asn.core.evaluation`) at most 10000 + 100 +
+  100, three joints 30600; with more joints N can wrap where several
+  joints are near the edge, as any cell of the listing may.
 - velocity (speed limit L): `v -50 L */ 50 + CLAMP` and
   `v 50 L */ 50 + CLAMP`: 0.50 each at rest, 0 and 1.00 at full speed;
   whatever the position encoder (the velocity's range is the speed limit,
@@ -51,6 +66,8 @@ The encodings, per joint p (a cell), with RANGE = 100 (block 313's
 [0, 0, 100, 0, 0]
 >>> encode(Config(joints=1, encoder="tiles", tilings=2, tiles=3), (0,))
 [0, 50, 0, 0, 50, 0]
+>>> encode(Config(joints=2, encoder="quadratic"), (-35, 140))
+[122, -35, 100, 1000, 100, 100]
 """
 
 from __future__ import annotations
@@ -80,9 +97,12 @@ __all__ = [
     "ramps",
     "boxes",
     "tiles",
+    "quadratic",
+    "QUADRATIC_SCALE",
     "velocity_ramps",
     "ramps_array",
     "tiles_array",
+    "quadratic_array",
     "velocity_ramps_array",
     "tile_index",
     "check_parts",
@@ -93,6 +113,8 @@ ON = 100  # 1.00 in X's fixed point (XEXP -2)
 RANGE = 100
 """Block 313's `100 CON RANGE ( OF POSITION )`: the workspace is -100..100."""
 _SPAN = 2 * RANGE
+QUADRATIC_SCALE = 10
+"""The quadratic coding's square is `u u 10 */`: 10.00 at the workspace's edge."""
 
 
 # -- scalar forms: one machine, plain int cells --------------------------------
@@ -144,6 +166,19 @@ def boxes(position: Sequence[int], k: int) -> list[int]:
     [100, 0, 0, 100]
     """
     return tiles(position, 1, k)
+
+
+def quadratic(position: Sequence[int]) -> list[int]:
+    """Per joint u^2/10, u and 1.00, u the position held in -100..100.
+
+    >>> quadratic((7, -100, 101))
+    [4, 7, 100, 1000, -100, 100, 1000, 100, 100]
+    """
+    xs = []
+    for p in position:
+        u = min(max(p, -RANGE), RANGE)
+        xs += [star_slash(u, u, QUADRATIC_SCALE), u, ON]
+    return xs
 
 
 def velocity_ramps(velocity: Sequence[int], limit: int) -> list[int]:
@@ -229,6 +264,14 @@ def _float_tiles(positions: np.ndarray, tilings: int, n: int) -> np.ndarray:
     return on.reshape((positions.shape[0] * tilings * n,) + positions.shape[1:])
 
 
+def _float_quadratic(positions: np.ndarray) -> np.ndarray:
+    """The quadratic coding in float64: u^2/1000, u/100 and 1.0 per joint."""
+    u = np.clip(positions, -RANGE, RANGE)
+    square = u * u / (QUADRATIC_SCALE * ON)
+    parts = np.stack([square, u / ON, np.ones_like(u)], axis=1)
+    return parts.reshape((3 * positions.shape[0],) + positions.shape[1:])
+
+
 def _float_positions(config: Config, positions: np.ndarray) -> np.ndarray:
     return encoder_of(config).floats(config, positions)
 
@@ -266,7 +309,8 @@ def encode_float(config: Config, positions, goals=None, velocities=None) -> np.n
     """The float64 inputs (1.0 is ON) of positions (joints, ...), unscaled, untruncated.
 
     Ramps are clip(0.25 -+ p/75, 0, 1); boxes 1.0 on; tiles 1/T on;
-    velocity clip(0.5 -+ v/(2L), 0, 1). Positions may be floats.
+    quadratic u^2/1000, u/100, 1.0 (u = clip(p, -100, 100)); velocity
+    clip(0.5 -+ v/(2L), 0, 1). Positions may be floats.
 
     >>> from asn.core.config import Config
     >>> encode_float(Config(joints=1), [3.0]).tolist()
@@ -314,6 +358,13 @@ def tiles_array(positions, tilings: int, n: int) -> np.ndarray:
     slots = np.arange(n, dtype=np.int64).reshape((1, 1, n) + (1,) * (p.ndim - 1))
     on = (index[:, :, None] == slots).astype(np.int16) * np.int16(ON // tilings)
     return on.reshape((p.shape[0] * tilings * n,) + p.shape[1:])
+
+
+def quadratic_array(positions) -> np.ndarray:
+    """The quadratic coding over int cells (joints, ...): (3*joints, ...), as :func:`quadratic`."""
+    u = np.clip(np.asarray(positions, dtype=np.int64), -RANGE, RANGE)
+    parts = np.stack([u * u // QUADRATIC_SCALE, u, np.full_like(u, ON)], axis=1)
+    return parts.reshape((3 * u.shape[0],) + u.shape[1:]).astype(np.int16)
 
 
 @dataclass(frozen=True)
@@ -364,6 +415,13 @@ ENCODER_FORMS: dict[str, Encoder] = {
         lambda config, position: tiles(position, config.tilings, config.tiles),
         lambda config, positions: tiles_array(positions, config.tilings, config.tiles),
         lambda config, positions: _float_tiles(positions, config.tilings, config.tiles),
+    ),
+    "quadratic": Encoder(
+        (),
+        lambda config: 3,
+        lambda config, position: quadratic(position),
+        lambda config, positions: quadratic_array(positions),
+        lambda config, positions: _float_quadratic(positions),
     ),
 }
 """Every encoder by name, block 313's ramps first (the configuration's choices)."""
