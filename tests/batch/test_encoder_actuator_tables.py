@@ -24,7 +24,7 @@ from support.general_lanes import SMALL, assert_same, batch, machines, random_ru
 
 PAIRS = [
     (encoder, actuator, arithmetic)
-    for encoder in ENCODER_FORMS
+    for encoder in ENCODERS
     for actuator in ACTUATOR_FORMS
     for arithmetic in ("fixed", "float")
 ]
@@ -38,7 +38,8 @@ def sized(encoder: str, actuator: str, rng: random.Random, **options) -> dict:
 
 
 def test_the_configurations_choices_are_the_registries_names():
-    assert ENCODERS == tuple(ENCODER_FORMS) and ENCODERS[0] == Config().encoder
+    assert ENCODERS == tuple(n for n, f in ENCODER_FORMS.items() if not f.critic_only)
+    assert ENCODERS[0] == Config().encoder
     assert ACTUATORS == tuple(ACTUATOR_FORMS) and ACTUATORS[0] == Config().actuator
     assert set(arrays.ARRAY_ENCODERS) == set(ENCODER_FORMS)
 
@@ -59,8 +60,12 @@ def test_batch_equals_machine_for_every_encoder_and_actuator(encoder, actuator, 
 @pytest.mark.parametrize("encoder", ENCODER_FORMS)
 def test_each_encoders_forms_give_the_same_inputs(encoder):
     rng = random.Random(encoder)
-    config = Config(joints=2, **sized(encoder, "increment", rng))
     form = ENCODER_FORMS[encoder]
+    if form.critic_only:  # the payoff critic's own coding
+        options = dict(critic=True, critic_kind="payoff", critic_encoder=encoder)
+        config = Config(joints=2, **options).critic_coding
+    else:
+        config = Config(joints=2, **sized(encoder, "increment", rng))
     positions = np.array([[rng.randint(-300, 300) for _ in range(9)] for _ in range(2)])
     scalar = [form.scalar(config, list(column)) for column in positions.T]
     assert all(len(x) == 2 * form.size(config) for x in scalar)

@@ -3,8 +3,8 @@
 Machine k of the batch holds, cell for cell (float64 with ``==``), what the
 scalar Machine holds (W, X, P, POLD, R and the critic's v) after learning
 steps from a table of RND states, starts and goals, with the payoff read
-every step or every K, with traces and a hidden layer, and with the
-quadratic coding as the ASN's own inputs too.
+every step or every K, with traces, a hidden layer, goal inputs and a
+velocity actuator (the critic reads the positions only).
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ CASES = [
     dict(evaluation="every-step"),
     dict(evaluation="every", eval_every=4, trace=90),
     dict(evaluation="every", eval_every=5, hidden=3),
-    dict(evaluation="every", eval_every=2, encoder="quadratic", goal_inputs=True),
+    dict(evaluation="every", eval_every=2, encoder="tiles", tilings=2, tiles=3, goal_inputs=True),
     dict(evaluation="every", eval_every=6, encoder="boxes", boxes=7, actuator="velocity"),
 ]
 

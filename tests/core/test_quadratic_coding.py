@@ -19,6 +19,23 @@ from asn.core.encoders import ENCODER_FORMS, QUADRATIC_SCALE, encode, encode_flo
 from asn.core.evaluation import Learning, norm_cells
 
 QUADRATIC = ENCODER_FORMS["quadratic"]
+PAYOFF = dict(critic=True, critic_kind="payoff", evaluation="every", critic_encoder="quadratic")
+
+
+def coding(joints: int = 3, arithmetic: str = "fixed") -> Config:
+    """The payoff critic's quadratic coding of `joints` joints."""
+    coded = Config(joints=joints, arithmetic=arithmetic, **PAYOFF).critic_coding
+    assert coded is not None and coded.encoder == "quadratic"
+    return coded
+
+
+def test_the_asn_may_not_take_it():
+    """Its inputs leave 0..1.00, which the batch's ASN assumes: the critic's only."""
+    with pytest.raises(ValueError, match="^encoder must be one of 'ramps', 'boxes', 'tiles', "):
+        Config(encoder="quadratic")
+    assert QUADRATIC.critic_only and not ENCODER_FORMS["boxes"].critic_only
+    assert Config(**PAYOFF).critic_inputs == 9
+
 
 # (position, cells): u held in -100..100, then `u u 10 */`, u, 100 per joint
 CODES = [
@@ -36,7 +53,7 @@ CODES = [
 
 @pytest.mark.parametrize("position, cells", CODES)
 def test_the_cells_of_a_position(position, cells):
-    config = Config(joints=len(position), encoder="quadratic")
+    config = coding(len(position))
     assert encode(config, position) == cells
     array = QUADRATIC.array(config, np.array(position).reshape(-1, 1))
     assert array.ravel().tolist() == cells and array.dtype == np.int16
@@ -44,7 +61,7 @@ def test_the_cells_of_a_position(position, cells):
 
 @pytest.mark.parametrize("position, cells", CODES)
 def test_the_floats_are_the_cells_unscaled_and_untruncated(position, cells):
-    config = Config(joints=len(position), encoder="quadratic", arithmetic="float")
+    config = coding(len(position), "float")
     u = [min(max(p, -100), 100) for p in position]
     want = [f for ui in u for f in (ui * ui / 1000, ui / 100, 1.0)]
     assert encode_float(config, [float(p) for p in position]).tolist() == pytest.approx(want)
@@ -53,7 +70,7 @@ def test_the_floats_are_the_cells_unscaled_and_untruncated(position, cells):
 
 def test_the_cells_hold_without_wrap_over_the_workspace():
     """Every input at most 1000, and N (sum of `x x 100 */`) of three joints in a cell."""
-    config = Config(encoder="quadratic")
+    config = coding()
     edges = [(p, q, r) for p in (-100, 0, 100) for q in (-100, 100) for r in (-100, 99)]
     for position in edges:
         xs = encode(config, position)
@@ -82,16 +99,8 @@ HELD = [
 ]
 
 
-def payoff_critic(arithmetic: str, beta: int = 50) -> Learning:
-    config = Config(
-        critic=True,
-        critic_kind="payoff",
-        evaluation="every",
-        critic_encoder="quadratic",
-        arithmetic=arithmetic,
-        beta=beta,
-    )
-    return Learning(config)
+def payoff_critic(arithmetic: str) -> Learning:
+    return Learning(Config(arithmetic=arithmetic, **PAYOFF))
 
 
 @pytest.mark.parametrize("position, goal", HELD)

@@ -1,7 +1,7 @@
 """The gym's env, vector env and agent take every encoder and actuator from the one table.
 
-A new entry of asn.core.encoders.ENCODER_FORMS or asn.core.actuators.ACTUATOR_FORMS
-is covered here without a line of this file changing.
+A new entry of asn.core.encoders.ENCODER_FORMS (the ASN's: not critic_only) or
+asn.core.actuators.ACTUATOR_FORMS is covered here without a line of this file changing.
 """
 
 import numpy as np
@@ -10,12 +10,12 @@ import pytest
 gymnasium = pytest.importorskip("gymnasium")
 
 from asn.core.actuators import ACTUATOR_FORMS  # noqa: E402
-from asn.core.encoders import ENCODER_FORMS  # noqa: E402
+from asn.core.config import ENCODERS  # noqa: E402
 from asn.core.machine import Machine  # noqa: E402
 from asn.gym import ENV_ID, ASNAgent  # noqa: E402
 
 
-@pytest.mark.parametrize("encoder", sorted(ENCODER_FORMS))
+@pytest.mark.parametrize("encoder", sorted(ENCODERS))
 def test_the_agent_follows_the_machine_with_every_encoder(encoder):
     options = {"joints": 2, "encoder": encoder}
     env = gymnasium.make(ENV_ID, **options)

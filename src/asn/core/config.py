@@ -22,8 +22,7 @@ The options (every one defaults to 1982)
 - ``encoder``: ``"ramps"`` (block 313's SENSE: two clamped ramps per joint),
   ``"boxes"`` (``boxes`` intervals per joint, 1..200) or ``"tiles"``
   (``tilings`` offset tilings of ``tiles`` tiles per joint, 1..100 and
-  1..200) or ``"quadratic"`` (u^2, u and 1 per joint, scaled; the payoff
-  is linear in them). :mod:`asn.core.encoders` defines each exactly.
+  1..200). :mod:`asn.core.encoders` defines each exactly.
 - ``goal_inputs`` (default False): the goal encoded by the same encoder and
   appended to the inputs (section 2.1's moving goal).
 - ``actuator``: ``"increment"`` (block 313's ACT), ``"variable"`` (the step
@@ -59,8 +58,10 @@ The options (every one defaults to 1982)
   critic, which learns to predict P at the readings and stands in for it
   between them; it needs ``critic=True`` and ``evaluation`` "every-step"
   or "every". ``critic_encoder`` (default ``"inputs"``, the ASN's X):
-  ``"boxes"``, ``"tiles"`` or ``"quadratic"`` of the positions, sized by
-  ``boxes``, ``tilings`` and ``tiles``; only the payoff critic has its own.
+  ``"boxes"``, ``"tiles"`` or ``"quadratic"`` (u^2/10, u and 1.00 per
+  joint, in which P is linear; the critic's only, refused as ``encoder``)
+  of the positions, sized by ``boxes``, ``tilings`` and ``tiles``; only the
+  payoff critic has its own.
 - ``step_cost`` (0..100, default 0): R on a step of the "goal" evaluation
   that ends neither at the goal nor outside is -step_cost.
 
@@ -154,7 +155,8 @@ __all__ = [
     "CELL_MAX",
 ]
 
-ENCODERS = tuple(ENCODER_FORMS)  # ("ramps", "boxes", "tiles", ...): asn.core.encoders' table
+ENCODERS = tuple(name for name, form in ENCODER_FORMS.items() if not form.critic_only)
+"""The ASN's encoders ("ramps", "boxes", "tiles"): asn.core.encoders' table."""
 ACTUATORS = tuple(ACTUATOR_FORMS)  # increment, variable, velocity, acceleration
 ARITHMETICS = ("fixed", "float")
 EVALUATIONS = ("every-step", "every", "goal", "delayed")
@@ -431,14 +433,12 @@ class Config:
         """The payoff critic's own encoder (positions only), or None: the ASN's X."""
         if self.critic_encoder == "inputs":
             return None
-        return Config(
-            joints=self.joints,
-            encoder=self.critic_encoder,
-            boxes=self.boxes,
-            tilings=self.tilings,
-            tiles=self.tiles,
-            arithmetic=self.arithmetic,
-        )
+        sizes = {name: getattr(self, name) for name in _CODING_SIZES}
+        if not ENCODER_FORMS[self.critic_encoder].critic_only:
+            return Config(encoder=self.critic_encoder, **sizes)
+        coding = Config(**sizes)  # a critic-only coding is no ASN's encoder: set, not checked
+        object.__setattr__(coding, "encoder", self.critic_encoder)
+        return coding
 
     @property
     def critic_inputs(self) -> int:
@@ -485,6 +485,8 @@ class Config:
 
 
 _NAMES = tuple(f.name for f in fields(Config))
+_CODING_SIZES = ("joints", "boxes", "tilings", "tiles", "arithmetic")
+"""The options a payoff critic's own coding keeps (asn.core.encoders reads them)."""
 
 
 def _check_names(options: Mapping[str, Any]) -> None:

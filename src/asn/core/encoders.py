@@ -41,7 +41,8 @@ The encodings, per joint p (a cell), with RANGE = 100 (block 313's
   0..n-1. Its input is 100 // T; so each joint has exactly T inputs on,
   summing to T * (100 // T) (100 when T divides 100) at every position.
   Tiles with one tiling are boxes.
-- quadratic: with u = p held in -100..100 (saturating, as CLAMP does the
+- quadratic (the payoff critic's only, ``critic_encoder``: its inputs
+  leave 0..1.00, see :class:`Encoder`): with u = p held in -100..100 (saturating, as CLAMP does the
   ramps), three inputs per joint: `u u 10 */` (u^2/10: 0..1000, 10.00 at
   the workspace's edge), u (-1.00..1.00) and 100 (1.00). The float form is
   the same inputs unscaled and untruncated: u^2/1000, u/100 and 1.0. So P
@@ -66,7 +67,7 @@ The encodings, per joint p (a cell), with RANGE = 100 (block 313's
 [0, 0, 100, 0, 0]
 >>> encode(Config(joints=1, encoder="tiles", tilings=2, tiles=3), (0,))
 [0, 50, 0, 0, 50, 0]
->>> encode(Config(joints=2, encoder="quadratic"), (-35, 140))
+>>> quadratic((-35, 140))
 [122, -35, 100, 1000, 100, 100]
 """
 
@@ -376,6 +377,10 @@ class Encoder:
     ``scalar(config, position)`` its inputs as cells (:func:`position_inputs`);
     ``array(config, positions)`` its int16 inputs of int cells (joints, ...),
     the batch's form; ``floats(config, positions)`` its float64 inputs.
+    ``critic_only``: its inputs leave X's 0..1.00, so only the payoff
+    critic reads it (``critic_encoder``): the batch's ASN takes inputs in
+    0..100 (its float32 CELLNC is checked for those values, and its
+    UPDATE-WS finds no wrap of `x R *` while |R| < 328).
     """
 
     reads: tuple[str, ...]
@@ -383,6 +388,7 @@ class Encoder:
     scalar: Callable[[Config, Sequence[int]], list[int]]
     array: Callable[[Config, np.ndarray], np.ndarray]
     floats: Callable[[Config, np.ndarray], np.ndarray]
+    critic_only: bool = False
 
     def sizes(self, config: Config) -> dict[str, int]:
         """The options this encoder reads, with config's values.
@@ -422,9 +428,11 @@ ENCODER_FORMS: dict[str, Encoder] = {
         lambda config, position: quadratic(position),
         lambda config, positions: quadratic_array(positions),
         lambda config, positions: _float_quadratic(positions),
+        critic_only=True,
     ),
 }
-"""Every encoder by name, block 313's ramps first (the configuration's choices)."""
+"""Every encoder by name, block 313's ramps first (the configuration's choices:
+``encoder`` those not ``critic_only``)."""
 
 
 def encoder_of(config: Config) -> Encoder:
