@@ -85,7 +85,8 @@ def test_the_json_holds_rows_intervals_tests_and_the_bound(tmp_path, capsys):
     assert status == 0 and document["experiment"] == "critic" and document["states"] == 3
     names = list(critic.CONDITIONS)
     assert [row["condition"] for row in document["rows"]] == names + names
-    assert [row["arithmetic"] for row in document["rows"]] == ["fixed"] * 12 + ["float"] * 12
+    assert [row["arithmetic"] for row in document["rows"]] == ["fixed"] * 13 + ["float"] * 13
+    assert "sweep" not in document  # only with --sweep
     assert all(row["built"] for row in document["rows"])
     for row in document["rows"]:
         low, high = row["interval"]["distance"]
@@ -151,8 +152,9 @@ def test_the_conditions():
     )
     assert c["every 10 + payoff, tiles"].critic_coding == Config(encoder="tiles")
     assert c["goal only"] == Config(evaluation="goal", goal_radius=5)
-    assert sum(config.critic for config in c.values()) == 8
-    assert sum(config.critic_kind == "payoff" for config in c.values()) == 4
+    assert c["every 10 + payoff, quadratic"].critic_coding.encoder == "quadratic"
+    assert sum(config.critic for config in c.values()) == 9
+    assert sum(config.critic_kind == "payoff" for config in c.values()) == 5
     assert sum(config.trace == 90 for config in c.values()) == 4
     assert all(config.arithmetic == "fixed" for config in c.values())
     assert max(map(len, c)) <= critic.NAME - 1

@@ -25,7 +25,10 @@ frozen runs of 100 steps from the results table's starts), under one of
   for P between readings (R = POLD - P_hat, POLD = P_hat), read from the
   ramps (which cannot hold a value whose minimum is at the goal), from
   :data:`BOXES` boxes per joint or from tiles 4x5 (both able to hold P,
-  a sum of one-joint squares, to within a box);
+  a sum of one-joint squares, to within a box), and from the quadratic
+  coding (u^2/10, u and 1.00 per joint, :mod:`asn.core.encoders`), in which
+  P is linear: the critic's own positive control, the one critic whose
+  inputs can hold what it is to predict;
 - the payoff only at the goal (within :data:`RADIUS`; -100 outside the
   workspace), alone and with the ACE and traces.
 
@@ -35,7 +38,15 @@ C), which changes no action. The perfect controller's bound
 (:func:`asn.experiments.measures.perfect_bound`) is 0 at every checkpoint
 and frozen run: each start is within reach of the goal. No parameter was
 tuned: BSA83's values, K = 10, the radius 5, 20 boxes and tiles 4x5 were
-set before any run.
+set before any run; the quadratic coding's scale (u^2/10, the finest at
+which its cells hold over the workspace) was set by its cells, before it ran.
+
+The resolution sweep (``sweep=True``, `asn experiment critic --sweep`): the
+payoff critic on :data:`SWEEP` = 20, 50, 100 and 200 boxes per joint,
+declared before it ran, in the arithmetics asked, each row with its
+interval and its paired difference from "every 10". It is off by default
+(at 1,024 states its float rows cost about as much as the rest together):
+"boxes 20" is a row of the table either way.
 """
 
 from __future__ import annotations
@@ -67,6 +78,8 @@ __all__ = [
     "RADIUS",
     "TRACE",
     "BOXES",
+    "SWEEP",
+    "SWEEP_CONDITIONS",
 ]
 
 CURVE_EVERY = 50
@@ -74,6 +87,8 @@ EVERY = 10
 RADIUS = 5
 TRACE = 90
 BOXES = 20
+SWEEP = (20, 50, 100, 200)
+"""The resolution sweep's boxes per joint, declared before it ran."""
 SESSION = APPENDIX_A
 
 _EVERY = Config(evaluation="every", eval_every=EVERY)
@@ -91,11 +106,18 @@ CONDITIONS = {
     f"every {EVERY} + payoff, boxes {BOXES}": _PAYOFF.replace(critic_encoder="boxes", boxes=BOXES),
     f"every {EVERY} + payoff, tiles": _PAYOFF.replace(critic_encoder="tiles"),
     f"every {EVERY} + payoff, tiles, tr": _PAYOFF.replace(critic_encoder="tiles", trace=TRACE),
+    f"every {EVERY} + payoff, quadratic": _PAYOFF.replace(critic_encoder="quadratic"),
     "goal only": _GOAL,
     "goal + ACE + traces": _GOAL.replace(critic=True, trace=TRACE),
 }
 """Each condition's name and configuration (fixed; the float rows replace
 the arithmetic). "tiles" are 4 tilings of 5 tiles; "tr" the traces."""
+
+SWEEP_CONDITIONS = {
+    f"every {EVERY} + payoff, boxes {k}": _PAYOFF.replace(critic_encoder="boxes", boxes=k)
+    for k in SWEEP
+}
+"""The resolution sweep's conditions (its first is the table's "boxes 20")."""
 
 CONTROL = "1982, every step (control)"
 BASELINE = f"every {EVERY}"
@@ -115,18 +137,21 @@ def arithmetics(arithmetic: str) -> tuple[str, ...]:
     return (arithmetic,)
 
 
-def run(count: int | None = None, *, arithmetic: str = "both", **job) -> dict:
+def run(count: int | None = None, *, arithmetic: str = "both", sweep: bool = False, **job) -> dict:
     """The experiment over `count` states (all 65,536 if None) in each
-    arithmetic; `job` is :func:`asn.experiments.common.sessions`' executor,
-    workers, chunk, progress."""
+    arithmetic, with the resolution sweep if `sweep`; `job` is
+    :func:`asn.experiments.common.sessions`' executor, workers, chunk, progress."""
     rnds = states(count)
     kinds = arithmetics(arithmetic)
     names = [(name, kind) for kind in kinds for name in CONDITIONS]
-    configs = [CONDITIONS[name].replace(arithmetic=kind) for name, kind in names]
+    swept = [(name, kind) for kind in kinds for name in SWEEP_CONDITIONS] if sweep else []
+    extra = [pair for pair in swept if pair[0] not in CONDITIONS]
+    every = {**CONDITIONS, **SWEEP_CONDITIONS}
+    configs = [every[name].replace(arithmetic=kind) for name, kind in names + extra]
     results = sessions(configs, rnds, session=SESSION, curve_every=CURVE_EVERY, **job)
-    by_name = dict(zip(names, results, strict=True))
+    by_name = dict(zip(names + extra, results, strict=True))
     rows = [_row(name, kind, by_name) for name, kind in names]
-    return {
+    document = {
         "experiment": "critic",
         "states": int(len(rnds)),
         "arithmetic": list(kinds),
@@ -139,8 +164,14 @@ def run(count: int | None = None, *, arithmetic: str = "both", **job) -> dict:
         "baseline": BASELINE,
         "bound": bound(),
         "rows": rows,
-        "curves": curve_summary([f"{n}, {k}" for n, k in names], results, CURVE_EVERY),
+        "curves": curve_summary(
+            [f"{n}, {k}" for n, k in names], results[: len(names)], CURVE_EVERY
+        ),
     }
+    if sweep:
+        rows = [_row(name, kind, by_name) for name, kind in swept]
+        document["sweep"] = {"boxes": list(SWEEP), "rows": rows}
+    return document
 
 
 def bound() -> dict:
@@ -190,7 +221,22 @@ def format_table(document: dict, wide: bool = False) -> str:
                 )
             )
         parts.append(_interval_table(document, rows, f"{title}, {kind}"))
+    parts += _sweep_tables(document)
     return "\n".join(parts) + _legend(document)
+
+
+def _sweep_tables(document: dict) -> list[str]:
+    """The resolution sweep's table per arithmetic, as the main table's, if it ran."""
+    sweep = document.get("sweep")
+    if sweep is None:
+        return []
+    boxes = " ".join(str(k) for k in sweep["boxes"])
+    title = f"the payoff critic's resolution (boxes per joint {boxes}, declared)"
+    tables = []
+    for kind in document["arithmetic"]:
+        rows = [row for row in sweep["rows"] if row["arithmetic"] == kind]
+        tables.append(_interval_table(document, rows, f"{title}, {kind}"))
+    return tables
 
 
 NAME = 29
@@ -271,7 +317,7 @@ def _legend(document: dict) -> str:
     )
 
 
-COUNT = 1024  # a sample: both arithmetics of 12 conditions
+COUNT = 1024  # a sample: both arithmetics of 13 conditions
 
 EXPERIMENT = Experiment(
     "critic",
