@@ -57,6 +57,7 @@ def test_the_sweep_rows_carry_what_the_main_rows_do(swept):
         low, high = row["interval"]["distance"]
         assert low <= row["distance"]["40"]["median"] <= high
         assert set(row["vs_baseline"]) >= {"difference", "interval"}
+        assert set(row["vs_control"]) >= {"difference", "interval", "n_effective"}
     main = {(r["condition"], r["arithmetic"]): r for r in swept["rows"]}
     for row in sweep["rows"][:1] + sweep["rows"][4:5]:  # boxes 20: the main table's row
         assert row == main[(row["condition"], row["arithmetic"])]
@@ -64,6 +65,16 @@ def test_the_sweep_rows_carry_what_the_main_rows_do(swept):
     assert set(swept["curves"]) == {
         f"{n}, {k}" for n in critic.CONDITIONS for k in ("fixed", "float")
     }
+
+
+def test_each_row_but_the_control_is_paired_with_the_control(swept):
+    for row in swept["rows"]:
+        assert ("vs_control" in row) == (row["condition"] != critic.CONTROL)
+    control = {r["arithmetic"]: r for r in swept["rows"] if r["condition"] == critic.CONTROL}
+    baseline = {r["arithmetic"]: r for r in swept["rows"] if r["condition"] == critic.BASELINE}
+    for kind in ("fixed", "float"):
+        against = baseline[kind]["vs_control"]["difference"]
+        assert against == pytest.approx(-control[kind]["vs_baseline"]["difference"])
 
 
 def test_finer_boxes_are_other_runs(swept):

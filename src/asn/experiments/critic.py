@@ -121,7 +121,8 @@ SWEEP_CONDITIONS = {
 
 CONTROL = "1982, every step (control)"
 BASELINE = f"every {EVERY}"
-"""The row every other is tested against (paired, over the same states)."""
+"""The row every other is tested against (paired, over the same states); each
+row's mean d@2000 less the control's, paired, is its JSON's ``vs_control``."""
 
 
 def arithmetics(arithmetic: str) -> tuple[str, ...]:
@@ -184,7 +185,8 @@ def bound() -> dict:
 
 
 def _row(name: str, kind: str, by_name: dict) -> dict:
-    """One condition's session figures, intervals and paired test."""
+    """One condition's session figures, intervals and paired tests: against
+    the baseline (printed) and against the control (``vs_control``, the JSON's)."""
     result = by_name[(name, kind)]
     row = {"condition": name, "arithmetic": kind, **session_summary(result, SESSION)}
     if result is None:
@@ -200,6 +202,9 @@ def _row(name: str, kind: str, by_name: dict) -> dict:
     if name != BASELINE and baseline is not None:
         row["vs_baseline"] = paired_difference(last, baseline["distance"][-1], rnds)
         row["p_vs_baseline"] = paired_sign_test(last, baseline["distance"][-1])
+    control = by_name[(CONTROL, kind)]
+    if name != CONTROL and control is not None:
+        row["vs_control"] = paired_difference(last, control["distance"][-1], rnds)
     return row
 
 
