@@ -96,6 +96,14 @@ def test_the_table_prints_a_sweep_table_per_arithmetic(swept):
     rows = lines[start + 2 : start + 6]
     assert [line[: critic.NAME].rstrip() for line in rows] == list(critic.SWEEP_CONDITIONS)
     assert max(map(len, lines)) <= 80
+    for kind in ("fixed", "float"):  # boxes 20: the main table's line, in its arithmetic
+        main = lines.index(
+            f"infrequent evaluation and the critic on Appendix A's task, 3 RND states, {kind}"
+        )
+        sweep = lines.index(titles[0 if kind == "fixed" else 1])
+        name = "every 10 + payoff, boxes 20"
+        want = next(line for line in lines[main:] if line.startswith(name))
+        assert lines[sweep + 2] == want
     plain = {key: value for key, value in swept.items() if key != "sweep"}
     assert "resolution" not in critic.format_table(plain)
 
@@ -110,3 +118,19 @@ def test_the_command_runs_the_sweep_only_when_asked(tmp_path, capsys):
     assert "resolution (boxes per joint 20 50 100 200, declared), float" in out
     assert experiment_main(argv) == 0
     assert "resolution" not in capsys.readouterr().out
+
+
+def test_without_the_sweep_its_conditions_are_not_run(monkeypatch):
+    ran = []
+
+    def sessions(configs, rnds, **options):
+        ran.append(len(configs))
+        return [None] * len(configs)
+
+    monkeypatch.setattr(critic, "sessions", sessions)
+    monkeypatch.setattr(critic, "curve_summary", lambda *a: {})
+    monkeypatch.setattr(critic, "_row", lambda name, kind, by_name: {"condition": name})
+    assert "sweep" not in critic.run(2, arithmetic="float")
+    document = critic.run(2, arithmetic="both", sweep=True)
+    assert ran == [len(critic.CONDITIONS), 2 * (len(critic.CONDITIONS) + len(critic.SWEEP) - 1)]
+    assert len(document["sweep"]["rows"]) == 2 * len(critic.SWEEP)
