@@ -144,7 +144,7 @@ OPTIONS (n WORD ! changes one, zeroing the network; 1982 defaults):
   ARITHMETIC     FIXED              one of FIXED FLOAT
   EVALUATION     EVERY-STEP         one of EVERY-STEP EVERY-K AT-GOAL DELAYED
   CRITIC-KIND    ACE                one of ACE PAYOFF
-  CRITIC-ENCODER INPUTS             one of INPUTS BOXES TILES
+  CRITIC-ENCODER INPUTS             one of INPUTS BOXES TILES QUADRATIC
   NOISE          LCG                one of LCG INDEPENDENT
   OBSTACLE       NONE               lo1 hi1 .. lon hin !OBSTACLE, or NO-OBSTACLE
 """
@@ -165,7 +165,7 @@ def test_help_options_shows_the_values_in_80_columns():
         "  STEP-COST      12    0..100: -R of an AT-GOAL step neither at the goal nor out",
         "  CRITIC         1     0 or 1: the adaptive critic's R (BSA83)",
         "  CRITIC-KIND    PAYOFF             one of ACE PAYOFF",
-        "  CRITIC-ENCODER BOXES              one of INPUTS BOXES TILES",
+        "  CRITIC-ENCODER BOXES              one of INPUTS BOXES TILES QUADRATIC",
         "  ACTUATOR       VELOCITY           one of INCREMENT VARIABLE-INCREMENT VELOCITY",
     ):
         assert line in lines

@@ -58,8 +58,10 @@ The options (every one defaults to 1982)
   critic, which learns to predict P at the readings and stands in for it
   between them; it needs ``critic=True`` and ``evaluation`` "every-step"
   or "every". ``critic_encoder`` (default ``"inputs"``, the ASN's X):
-  ``"boxes"`` or ``"tiles"`` of the positions, sized by ``boxes``,
-  ``tilings`` and ``tiles``; only the payoff critic has its own.
+  ``"boxes"``, ``"tiles"`` or ``"quadratic"`` (u^2/10, u and 1.00 per
+  joint, in which P is linear; the critic's only, refused as ``encoder``)
+  of the positions, sized by ``boxes``, ``tilings`` and ``tiles``; only the
+  payoff critic has its own.
 - ``step_cost`` (0..100, default 0): R on a step of the "goal" evaluation
   that ends neither at the goal nor outside is -step_cost.
 - ``noise`` (default ``"lcg"``, the listing's): where the float variant's
@@ -161,12 +163,13 @@ __all__ = [
     "CELL_MAX",
 ]
 
-ENCODERS = tuple(ENCODER_FORMS)  # ("ramps", "boxes", "tiles"): asn.core.encoders' table
+ENCODERS = tuple(name for name, form in ENCODER_FORMS.items() if not form.critic_only)
+"""The ASN's encoders ("ramps", "boxes", "tiles"): asn.core.encoders' table."""
 ACTUATORS = tuple(ACTUATOR_FORMS)  # increment, variable, velocity, acceleration
 ARITHMETICS = ("fixed", "float")
 EVALUATIONS = ("every-step", "every", "goal", "delayed")
 CRITIC_KINDS = ("ace", "payoff")
-CRITIC_ENCODERS = ("inputs", "boxes", "tiles")
+CRITIC_ENCODERS = ("inputs", "boxes", "tiles", "quadratic")
 NOISES = tuple(NOISE_SOURCES)  # ("lcg", "independent"): asn.cells.noise's table
 PREDICTED_EVALUATIONS = ("every-step", "every")
 """The schedules the payoff critic goes with: those whose readings are P."""
@@ -267,13 +270,7 @@ OPTIONS: tuple[Option, ...] = (
         CRITIC_ENCODERS,
         "the payoff critic's inputs: the ASN's, or its own coding",
     ),
-    Option(
-        "noise",
-        "NOISE",
-        "float's DIST: the listing's RND, or a stream per run",
-        choices=NOISES,
-        names=("LCG", "INDEPENDENT"),
-    ),
+    _choice("noise", NOISES, "float's DIST: the listing's RND, or a stream per run"),
 )
 """Every option but the obstacle (a box, set by !OBSTACLE), in HELP-OPTIONS' order."""
 
@@ -435,14 +432,12 @@ class Config:
         """The payoff critic's own encoder (positions only), or None: the ASN's X."""
         if self.critic_encoder == "inputs":
             return None
-        return Config(
-            joints=self.joints,
-            encoder=self.critic_encoder,
-            boxes=self.boxes,
-            tilings=self.tilings,
-            tiles=self.tiles,
-            arithmetic=self.arithmetic,
-        )
+        sizes = {name: getattr(self, name) for name in _CODING_SIZES}
+        if not ENCODER_FORMS[self.critic_encoder].critic_only:
+            return Config(encoder=self.critic_encoder, **sizes)
+        coding = Config(**sizes)  # a critic-only coding is no ASN's encoder: set, not checked
+        object.__setattr__(coding, "encoder", self.critic_encoder)
+        return coding
 
     @property
     def critic_inputs(self) -> int:
@@ -489,6 +484,8 @@ class Config:
 
 
 _NAMES = tuple(f.name for f in fields(Config))
+_CODING_SIZES = ("joints", "boxes", "tilings", "tiles", "arithmetic")
+"""The options a payoff critic's own coding keeps (asn.core.encoders reads them)."""
 
 
 def _check_names(options: Mapping[str, Any]) -> None:
