@@ -750,6 +750,10 @@ def test_goal_table():
         "in float64:\n"
         "network              median d     95% interval  n_eff   d<=5  closer  stopped\n"
         "1982, one goal           12.3   [10.00, 14.50]    566    12%     88%     100%\n"
+        "shares in fixed, exact 95% intervals at n_eff: goal inputs d<=5 12% [6.2%, 25%],\n"
+        "closer 88% [75%, 100%]\n"
+        "shares in float, exact 95% intervals at n_eff: 1982, one goal d<=5 12% [6.2%,\n"
+        "25%], closer 88% [75%, 100%]\n"
         "fixed, goal inputs less 1982, one goal (mean d per state): -3.46 [-4.50, -2.25]\n"
         "(4,096 states, 812 effective); over the 5 tests [-5.00, -1.00], lower in 4 of\n"
         "them; sign test p = 0.012\n"
@@ -828,6 +832,8 @@ def test_actuator_table():
         "in float64:\n"
         "mode            " + SHORT_HEADER + "\n"
         "velocity (=inc) " + SHORT_ROW + "\n"
+        "d<=1 in fixed, exact 95% interval at n_eff: increment 3.0% [0%, 12%]\n"
+        "d<=1 in float, exact 95% interval at n_eff: velocity (=inc) 3.0% [0%, 12%]\n"
         "fixed against float, frozen d: differ for increment; no difference measured for\n"
         "velocity; fixed - float, mean frozen d per state: increment +1.20 [0.80, 1.60]\n"
         "(16,384 states, 512 effective)\n"
@@ -880,6 +886,7 @@ def test_representation_table():
         "in fixed point (16-bit cells):\n"
         "encoder      C  in" + SHORT_HEADER + "\n"
         "tiles 4x5  275  60" + SHORT_ROW + "\n"
+        "d<=1 in fixed, exact 95% interval at n_eff: tiles 4x5 C 275 3.0% [0%, 12%]\n"
         "frozen d in fixed, 95% interval over the 16 goals (cluster bootstrap): tiles 4x5\n"
         "C 275 [3.16, 4.12]\n"
         "most precise first by frozen (fixed, C scaled; < the paired difference over the\n"
@@ -958,8 +965,9 @@ def test_goal_progress_counts_every_network_s_machine_steps():
         progress=lambda done, total: told.append((done, total)),
     )
     per_state = 10 + 2 * goal.TEST_STEPS
-    total = 2 * 3 * 3 * per_state  # two arithmetics, three networks, three states
-    assert told[-1] == (total, total) and len(told) == 2 * 3 * 2
+    rewarded = 2 * 3 * 2000  # and the goal-only evaluation's 2,000 steps in each arithmetic
+    total = 2 * 3 * 3 * per_state + rewarded  # two arithmetics, three networks, three states
+    assert told[-1] == (total, total) and len(told) == 2 * 3 * 2 + 2 * 2
     assert told[0] == (2 * per_state, total)
 
 

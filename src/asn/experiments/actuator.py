@@ -33,8 +33,18 @@ from asn.experiments.common import (
     wrapped,
 )
 from asn.experiments.controls import greedy_distance
+from asn.experiments.measures import paired_difference, paired_sign_test
 
-__all__ = ["run", "format_table", "control", "CURVE_EVERY", "SESSION", "LABELS", "ARITHMETIC"]
+__all__ = [
+    "run",
+    "format_table",
+    "control",
+    "CURVE_EVERY",
+    "SESSION",
+    "LABELS",
+    "ARITHMETIC",
+    "REFERENCE",
+]
 
 CURVE_EVERY = 50
 SESSION = APPENDIX_A
@@ -51,11 +61,17 @@ LABELS = {
     "acceleration": "accel (1-step)",
 }
 """What each mode is, as run: with STEPSIZE 1 "variable" moves by the
-activation truncated to joint units, its sign always y's, so no step size
-is learned beyond that; "velocity" sets v = y*STEPSIZE, the increment
-actuator plus six inputs holding the last move; "acceleration" is a double
-integrator whose R = POLD - P credits one step only, so damping is never
-credited. The rows say so, and the conclusions are about these modes only."""
+activation S + noise in joint units (`a s 100 */`, truncated toward zero
+in fixed point, so under 1.00 it moves nothing), its sign always y's; the
+1982 rule updates on y alone, so the step grows with the learned weights
+but its size is never credited apart from its sign ("sign"); "velocity"
+sets v = y*STEPSIZE, the increment actuator plus six inputs holding the
+last move; "acceleration" is a double integrator whose R = POLD - P credits
+one step only, so damping is never credited. The rows say so, and the
+conclusions are about these modes only."""
+
+REFERENCE = "increment"
+"""The mode every other is compared with, state by state: block 313's ACT."""
 
 
 def run(count=None, *, arithmetic: str = ARITHMETIC, **job) -> dict:
@@ -79,6 +95,7 @@ def run(count=None, *, arithmetic: str = ARITHMETIC, **job) -> dict:
         "arithmetic": arithmetic,
         "rows": rows,
         "differences": _differences(results) if both else {},
+        "against_increment": _against_increment(pairs, results),
         "control": control(SESSION),
         "curves": curve_summary(names, results, CURVE_EVERY),
     }
@@ -108,6 +125,30 @@ def _differences(results) -> dict:
     }
 
 
+def _against_increment(pairs, results) -> list[dict]:
+    """In each arithmetic, each mode against :data:`REFERENCE` on the same
+    states, by each state's mean frozen distance (mode - increment): the
+    paired block-bootstrap effect (:func:`asn.experiments.measures.paired_difference`)
+    and the sign test's p (which counts the states as independent)."""
+    by = {(a, c.actuator): r for (a, c), r in zip(pairs, results, strict=True)}
+    out = []
+    for (a, mode), result in by.items():
+        if mode == REFERENCE:
+            continue
+        mine = np.asarray(result["frozen_distance"]).mean(axis=0)
+        theirs = np.asarray(by[(a, REFERENCE)]["frozen_distance"]).mean(axis=0)
+        out.append(
+            {
+                "arithmetic": a,
+                "mode": mode,
+                "actuator": LABELS[mode],
+                **paired_difference(mine, theirs, result.get("rnd")),
+                "sign_test_p": paired_sign_test(mine, theirs),
+            }
+        )
+    return out
+
+
 def format_table(document: dict, wide: bool = False) -> str:
     """The printed table: one line per mode (per arithmetic), 80 columns
     unless `wide`; then where fixed point and float differ."""
@@ -118,9 +159,52 @@ def format_table(document: dict, wide: bool = False) -> str:
     table = figure_table(document, title, "mode", "actuator", 16, wide)
     return (
         table
+        + within_lines(document["rows"])
         + control_line(document.get("control", {}))
+        + against_lines(document.get("against_increment", []))
         + differences_line(document.get("differences", {}))
     )
+
+
+def against_lines(against: list[dict]) -> str:
+    """Each mode less the increment, state by state, per arithmetic: the
+    mean frozen distance's paired difference and its interval."""
+    lines = ""
+    for a in dict.fromkeys(c["arithmetic"] for c in against):
+        told = [f"{c['actuator']} {effect_text(c)}" for c in against if c["arithmetic"] == a]
+        lines += wrapped(
+            f"{a}, each mode less {REFERENCE} (mean frozen d per state, paired): " + "; ".join(told)
+        )
+    return lines
+
+
+def within_lines(rows: list[dict]) -> str:
+    """The share of frozen runs within 1 per mode, with its exact interval
+    (Clopper-Pearson at the n_effective states), a paragraph per arithmetic."""
+    rows = [row for row in rows if "frozen_within_1_interval" in row]
+    lines = ""
+    for a in dict.fromkeys(row["arithmetic"] for row in rows):
+        told = [f"{row['actuator']} {within_text(row)}" for row in rows if row["arithmetic"] == a]
+        lines += wrapped(f"d<=1 in {a}, exact 95% interval at n_eff: " + "; ".join(told))
+    return lines
+
+
+def within_text(row: dict) -> str:
+    """A session row's share of frozen runs within 1 and its interval."""
+    return share_text(row["frozen_within_1"], row["frozen_within_1_interval"])
+
+
+def share_text(share: float, interval) -> str:
+    """A share and its interval in percent, to a tenth under 10%.
+
+    >>> share_text(0.0, [0.0, 0.0021]), share_text(0.15, [0.12, 0.19])
+    ('0% [0%, 0.2%]', '15% [12%, 19%]')
+    """
+    return f"{_percent(share)} [{_percent(interval[0])}, {_percent(interval[1])}]"
+
+
+def _percent(value: float) -> str:
+    return f"{value:.0%}" if value == 0 or value >= 0.095 else f"{value:.1%}"
 
 
 def control_line(figures: dict) -> str:

@@ -11,10 +11,11 @@ learning with C 100 and STD 200 for `train_steps` steps, in one of three
 ways (the arm is never moved by hand while learning):
 
 - "goal inputs": the network with goal inputs; every `every` steps the goal
-  moves to a new random point in -`goal_range`..`goal_range` (40 by
-  default, below; the workspace is -100..100) (!GOAL, then EVAL
-  and TRACES, so that the first REINF after a move compares two payoffs of
-  the new goal);
+  moves to a new random point, each joint drawn in -`goal_range` ..
+  `goal_range` (:data:`GOAL_RANGE`, -40..40 by default, below; 1..100 may
+  be asked, 100 being the workspace's edge) (!GOAL, then EVAL and TRACES,
+  so that the first REINF after a move compares two payoffs of the new
+  goal);
 - "1982, moving goal": the 1982 network, blind to the goal, trained the
   same way (does the goal signal matter, or only the variety of goals?);
 - "1982, one goal": the 1982 network trained on INIT's goal 0 0 0, as in
@@ -45,6 +46,12 @@ difference bootstrapped over the tests (each test one start and one stream
 of goals: :func:`asn.experiments.measures.cluster_difference`), so a claim
 that holds over the test goals is resampled by test goal; the paired sign
 test's p (which counts the states as independent) beside them.
+
+Beside the networks, in each arithmetic, the goal-only evaluation's
+rewarded share (:mod:`asn.experiments.rewarded`: the critic experiment's
+"goal only" schedule on Appendix A's learning phase from the same states,
+the share of states whose arm ends a step in the +100 region), so that a
+goal given only as a reward is read against how often that reward came.
 """
 
 from __future__ import annotations
@@ -54,7 +61,8 @@ import numpy as np
 from asn.cells import N_STATES
 from asn.census import FROZEN_STARTS, TAIL, learn, period
 from asn.core.config import RANGE, Config
-from asn.experiments import Experiment
+from asn.experiments import Experiment, rewarded
+from asn.experiments.actuator import share_text
 from asn.experiments.common import (
     ARITHMETIC_TITLES,
     Task,
@@ -223,7 +231,10 @@ def run(
         for a, network in cases
         for piece in pieces
     ]
-    results = run_tasks(tasks, executor, workers, progress)
+    kinds = arithmetics(arithmetic)
+    tasks += rewarded.rewarded_tasks(pieces, kinds)
+    found = run_tasks(tasks, executor, workers, progress)
+    results, rewarded_results = found[: len(cases) * len(pieces)], found[len(cases) * len(pieces) :]
     n = len(pieces)
     merged = [merge(results[k * n : (k + 1) * n]) for k in range(len(cases))]
     first = merged[0]
@@ -246,6 +257,7 @@ def run(
             for (a, name), result in zip(cases, merged, strict=True)
         ],
         "compared": _compared(cases, merged),
+        "goal_only": rewarded.rewarded_document(rewarded_results, kinds),
     }
 
 
@@ -330,8 +342,30 @@ def format_table(document: dict, wide: bool = False) -> str:
             lines.append(ARITHMETIC_TITLES[a])
         lines.append(_header(wide))
         lines += [_line(row, wide) for row in rows]
-    text = "\n".join(lines) + "\n"
-    return text + _compared_lines(document.get("compared", []))
+    text = "\n".join(lines) + "\n" + _share_lines(document["rows"])
+    return text + _compared_lines(document.get("compared", [])) + _goal_only_lines(document)
+
+
+def _share_lines(rows: list[dict]) -> str:
+    """Each network's shares (d<=5, closer) with their exact intervals
+    (Clopper-Pearson at the n_effective states), a paragraph per arithmetic."""
+    rows = [row for row in rows if "within_5_interval" in row]
+    lines = ""
+    for a, group in _groups(rows):
+        told = [
+            f"{row['network']} d<=5 {share_text(row['within_5'], row['within_5_interval'])}, "
+            f"closer {share_text(row['closer'], row['closer_interval'])}"
+            for row in group
+        ]
+        lines += wrapped(f"shares in {a}, exact 95% intervals at n_eff: " + "; ".join(told))
+    return lines
+
+
+def _goal_only_lines(document: dict) -> str:
+    """The goal-only evaluation's rewarded share, where the document has it."""
+    if "goal_only" not in document:
+        return ""
+    return "".join(wrapped(line) for line in rewarded.format_lines(document["goal_only"]))
 
 
 def _bound(bound: dict) -> str:

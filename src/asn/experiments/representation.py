@@ -46,6 +46,7 @@ from asn.census import APPENDIX_A, Session
 from asn.core.config import RANGE, Config
 from asn.core.encoders import ENCODER_FORMS
 from asn.experiments import Experiment
+from asn.experiments.actuator import within_text
 from asn.experiments.common import (
     Task,
     arithmetic_difference,
@@ -221,6 +222,7 @@ def run(
             "arithmetic": a,
             **session_summary(result, SESSION, goals),
             "frozen_over_goals": _over_goals(result["frozen_distance"], places),
+            "learned_over_goals": _over_goals(_values(result, "learned"), places),
         }
         for (a, config, scale, c), result in zip(cases, merged, strict=True)
     ]
@@ -244,11 +246,12 @@ def _sizes(config: Config) -> dict:
     return ENCODER_FORMS[config.encoder].sizes(config)
 
 
-def _over_goals(frozen, places) -> dict:
-    """The frozen median's cluster bootstrap over the goals (each value
-    labelled by its state's goal)."""
-    labels = np.broadcast_to(places, np.shape(frozen))
-    return cluster_interval(frozen, labels, np.median)
+def _over_goals(distances, places) -> dict:
+    """A median's cluster bootstrap over the goals: `distances` (..., M),
+    the frozen runs' (F, M) or the last checkpoint's (M,), each labelled by
+    its state's goal."""
+    labels = np.broadcast_to(places, np.shape(distances))
+    return cluster_interval(distances, labels, np.median)
 
 
 def _values(result: dict, which: str) -> np.ndarray:
@@ -340,10 +343,26 @@ def format_table(document: dict, wide: bool = False) -> str:
         del row["name"]
     return (
         table
+        + _within_lines(document["rows"])
         + _goal_lines(document)
         + _order_lines(document.get("order", []), "frozen")
         + _order_lines(document.get("order_learned", []), "d@" + str(_last(document)))
     )
+
+
+def _within_lines(rows: list[dict]) -> str:
+    """Each row's share of frozen runs within 1 with its exact interval
+    (Clopper-Pearson at the n_effective states), a paragraph per arithmetic."""
+    rows = [row for row in rows if "frozen_within_1_interval" in row]
+    lines = ""
+    for a in dict.fromkeys(row["arithmetic"] for row in rows):
+        told = [
+            f"{row['encoder']} C {row['c']} {within_text(row)}"
+            for row in rows
+            if row["arithmetic"] == a
+        ]
+        lines += wrapped(f"d<=1 in {a}, exact 95% interval at n_eff: " + "; ".join(told))
+    return lines
 
 
 def _last(document: dict) -> int:
@@ -351,20 +370,27 @@ def _last(document: dict) -> int:
 
 
 def _goal_lines(document: dict) -> str:
-    """The frozen medians' intervals over the goals, where the rows have them."""
-    rows = [row for row in document["rows"] if "frozen_over_goals" in row]
-    if not rows:
-        return ""
+    """The medians' intervals over the goals, d@last and frozen, where the
+    rows have them."""
+    last = "d@" + str(_last(document))
+    return _over_goal_lines(document, "learned_over_goals", last) + _over_goal_lines(
+        document, "frozen_over_goals", "frozen d"
+    )
+
+
+def _over_goal_lines(document: dict, key: str, measure: str) -> str:
+    """One paragraph per arithmetic: each row's `key` interval over the goals."""
+    rows = [row for row in document["rows"] if key in row]
     lines = ""
     for a in dict.fromkeys(row["arithmetic"] for row in rows):
         told = [
-            f"{row['encoder']} C {row['c']} " + interval_text(*row["frozen_over_goals"]["interval"])
+            f"{row['encoder']} C {row['c']} " + interval_text(*row[key]["interval"])
             for row in rows
             if row["arithmetic"] == a
         ]
-        goals = rows[0]["frozen_over_goals"]["clusters"]
+        goals = rows[0][key]["clusters"]
         lines += wrapped(
-            f"frozen d in {a}, 95% interval over the {goals} goals (cluster bootstrap): "
+            f"{measure} in {a}, 95% interval over the {goals} goals (cluster bootstrap): "
             + "; ".join(told)
         )
     return lines
