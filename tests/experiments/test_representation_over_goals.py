@@ -73,3 +73,13 @@ def test_earlier_documents_without_the_intervals_still_print(document):
     ]
     table = representation.format_table({**document, "rows": rows})
     assert "over the 16 goals" not in table and "most precise first" in table
+
+
+def test_each_place_of_the_order_carries_the_sign_test_over_the_goals(document):
+    for order in (document["order"], document["order_learned"]):
+        for place in order[:-1]:
+            if "lower_in" in place:
+                k, n = place["lower_in"], place["goals"]
+                assert 0 < place["sign_test_p"] <= 1 and n == 16
+                if k == n:  # lower at every goal, no ties
+                    assert place["sign_test_p"] == 2 / 2**n

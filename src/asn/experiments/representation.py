@@ -278,7 +278,7 @@ def _order(rows: list[dict], merged: list[dict], places, which: str) -> list[dic
     median, `which` of "frozen" and "learned") on, each against the next:
     "apart_from_next" where the paired cluster bootstrap over the goals of
     the difference of the medians excludes 0, "lower_in" the goals where
-    its median is the lower, of "goals"."""
+    its median is the lower, of "goals", and the sign test's p over them."""
     out = []
     for key in dict.fromkeys((r["arithmetic"], r["scale"]) for r in rows):
         group = [
@@ -308,6 +308,7 @@ def _order(rows: list[dict], merged: list[dict], places, which: str) -> list[dic
                     "interval": found["interval"],
                     "lower_in": found["lower_in"],
                     "goals": found["clusters"],
+                    "sign_test_p": found["sign_test_p"],
                 }
             )
     return out
