@@ -11,6 +11,12 @@ of 100 steps from the results table's starts, each ending stopped,
 oscillating, in a longer cycle or unsettled (:func:`asn.census.period`, on
 positions: with a velocity a repeated position need not be a repeated
 state, so "stopped" there means the position no longer changes).
+
+Each mode is compared with the increment (:data:`REFERENCE`) state by
+state in each arithmetic: the mean frozen distance's paired difference,
+mode less increment, with its moving-block interval along RND's cycle and
+n_effective; and each mode's share of frozen runs within 1 with its exact
+(Clopper-Pearson) interval at the n_effective states.
 """
 
 from __future__ import annotations
@@ -195,16 +201,21 @@ def within_text(row: dict) -> str:
 
 
 def share_text(share: float, interval) -> str:
-    """A share and its interval in percent, to a tenth under 10%.
+    """A share and its interval in percent, to a tenth under 10%, and a
+    share above 0 but under a tenth of a percent as "<0.1%".
 
     >>> share_text(0.0, [0.0, 0.0021]), share_text(0.15, [0.12, 0.19])
     ('0% [0%, 0.2%]', '15% [12%, 19%]')
+    >>> share_text(0.0001, [0.00002, 0.0004])
+    '<0.1% [<0.1%, <0.1%]'
     """
     return f"{_percent(share)} [{_percent(interval[0])}, {_percent(interval[1])}]"
 
 
 def _percent(value: float) -> str:
-    return f"{value:.0%}" if value == 0 or value >= 0.095 else f"{value:.1%}"
+    if value == 0 or value >= 0.095:
+        return f"{value:.0%}"
+    return "<0.1%" if value < 0.0005 else f"{value:.1%}"
 
 
 def control_line(figures: dict) -> str:

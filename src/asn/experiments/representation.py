@@ -20,12 +20,12 @@ of the frozen runs, with its 95% interval over the states and the bound.
 Evidence over placements. A claim that one code is more precise than
 another is a claim over goals, so beside each row's interval over the
 states (the block bootstrap along RND's cycle, with its n_effective) the
-frozen median has its cluster bootstrap over the 16 goals
-(:func:`asn.experiments.measures.cluster_interval`), and the order by
+d@2000 and the frozen medians have their cluster bootstrap over the 16
+goals (:func:`asn.experiments.measures.cluster_interval`), and the order by
 precision, both at d@2000 and frozen, calls neighbours apart only where
 the paired cluster bootstrap of the difference of their mean distances
 excludes 0 (:func:`asn.experiments.measures.cluster_difference`), with how
-many of the goals agree.
+many of the goals agree and the sign test's p over them.
 
 Fair scale (inputs of different size). Boxes put one input of 1.00 on per
 joint, tiles T of 1/T, ramps two between 0 and 1.00: the same C moves the
