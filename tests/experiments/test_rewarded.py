@@ -200,3 +200,19 @@ def test_the_goal_experiment_carries_the_rewarded_share():
     assert all(len(line) <= 80 for line in table.splitlines())
     del document["goal_only"]
     assert "goal-only" not in goal.format_table(document)  # earlier JSON files still print
+
+
+def test_every_learning_step_is_counted_to_the_last_checkpoint(monkeypatch):
+    # pieces of 3 over 5 steps (3, then 2), to the last of two checkpoints; from the
+    # goal with radius 10 every step is in the region, so each state counts all 5
+    monkeypatch.setattr(rewarded, "PIECE", 3)
+    session = APPENDIX_A.replace(start=(0, 0, 0), learn_steps=(2, 5))
+    got = rewarded.run_rewarded([7, 45974], session=session, radius=10)
+    assert got["rewarded"].tolist() == [5, 5] and got["first"].tolist() == [1, 1]
+    told = []
+    found = rewarded.rewarded_share(
+        [7, 45974], session=session, radius=10, workers=1, progress=lambda *a: told.append(a)
+    )
+    assert told[-1] == (20, 20)  # 2 states x 5 steps x 2 arithmetics, machine-steps
+    assert (found["learn_steps"], found["radius"]) == (5, 10)
+    assert [row["median_rewarded"] for row in found["rows"]] == [5.0, 5.0]
