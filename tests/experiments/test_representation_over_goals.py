@@ -83,3 +83,14 @@ def test_each_place_of_the_order_carries_the_sign_test_over_the_goals(document):
                 assert 0 < place["sign_test_p"] <= 1 and n == 16
                 if k == n:  # lower at every goal, no ties
                     assert place["sign_test_p"] == 2 / 2**n
+
+
+def test_rows_without_the_share_interval_print_no_share_line(document):
+    rows = [
+        {k: v for k, v in row.items() if k != "frozen_within_1_interval"}
+        for row in document["rows"]
+    ]
+    table = representation.format_table({**document, "rows": rows})
+    assert "d<=1 in fixed" not in table and "over the 16 goals" in table
+    mixed = representation.format_table({**document, "rows": rows[:1] + document["rows"][1:]})
+    assert "d<=1 in fixed, exact 95% interval at n_eff: tiles 4x5 C 100" in mixed
