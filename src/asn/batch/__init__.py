@@ -14,19 +14,26 @@ The 1982 lane runs compiled (:mod:`asn.cells.compiled`) where the package
 was built with a C compiler; :func:`step_engine` says what steps it:
 ``"c/avx512"``, ``"c/avx2"``, ``"c/baseline"`` or ``"numpy"`` (the
 environment's ``ASN_ENGINE=numpy`` forces numpy, ``ASN_ISA=baseline`` the
-plainest instruction set).
+plainest instruction set). The general lanes run compiled too for the
+configurations :func:`asn.batch.compiled.covers` accepts (the ramps, goal
+inputs, the four actuators, the evaluation every step, every K or at the
+goal, fixed or float); :func:`general_engine` says what steps those, under
+the same two variables; every other configuration runs in numpy.
 
 >>> from asn.batch import Batch
 >>> Batch([45974]).rnd.tolist(), Batch([1], joints=2).engine.__name__
 ([45974], 'FixedLane')
 >>> step_engine() in ("numpy", "c/baseline", "c/avx2", "c/avx512")
 True
+>>> general_engine() in ("numpy", "c/baseline", "c/avx2", "c/avx512")
+True
 """
 
 from asn.batch.batch import Batch, engine
+from asn.batch.compiled import engine as general_engine
 from asn.cells.compiled import engine as step_engine
 
-__all__ = ["Batch", "engine", "step_engine"]
+__all__ = ["Batch", "engine", "general_engine", "step_engine"]
 
 # The names the flat module asn.batch exported before the rooms, and their homes now.
 _MOVED = {

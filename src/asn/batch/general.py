@@ -36,6 +36,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from asn.batch import arrays
+from asn.batch import compiled as batch_compiled
 from asn.batch import evaluation as batch_evaluation
 from asn.cells import cell
 from asn.core import encoders
@@ -65,12 +66,21 @@ def __getattr__(name: str):
 class FixedLane(arrays.LaneArrays):
     """Up to CHUNK machines of a fixed-arithmetic batch, contiguous, with scratch."""
 
+    compiled = False  # stepped by asn.batch.compiled (a HiddenLane never is)
+    prepared = False  # the numpy words' scratch made (a HiddenLane makes its own)
+
     def __init__(self, b: Batch, lo: int, hi: int):
-        self.config = config = b.config
+        self.config = b.config
         _take(self, b, (*_LANE_ARRAYS, *_LEARNED), lo, hi)
         self.float, self.head, self.start = False, 0, b.nsteps
         self.sgn = (self.y // arrays.ON).astype(_I16)  # Y / 1.00
-        self.k = k = hi - lo
+        self.k = hi - lo
+        self.compiled = _runs_compiled(self.config)
+
+    def _numpy_scratch(self) -> None:
+        """The numpy words' tables, coders and scratch arrays (a compiled chunk needs none)."""
+        config, k = self.config, self.k
+        self.prepared = True
         self.gaussian = arrays.Gauss(self.std)
         self.update = arrays.UpdateWS(self.c, self.w.shape)
         self.code_positions = arrays.position_coder(config, k)
@@ -97,6 +107,16 @@ class FixedLane(arrays.LaneArrays):
 
     # -- STEPS' loop body (block 317) ----------------------------------------
     def run(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """n passes of STEPS' body: compiled where :func:`asn.batch.compiled.covers`
+        the configuration and the extension is built, else :meth:`run_numpy`."""
+        if self.compiled:
+            return batch_compiled.step(self, n, every, out, lo)
+        self.run_numpy(n, every, out, lo, hi)
+
+    def run_numpy(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """:meth:`run` word by word in numpy: the reference the compiled step is held to."""
+        if not self.prepared:
+            self._numpy_scratch()
         for t in range(1, n + 1):
             self.sense()
             self.calc_act()
@@ -164,6 +184,7 @@ class FloatLane(arrays.LaneArrays):
         _take(self, b, (*_LANE_ARRAYS, *_LEARNED), lo, hi)
         self.rate = self.c / 1e4  # CEXP -4
         self.float, self.head, self.start = True, 0, b.nsteps
+        self.compiled = _runs_compiled(self.config)
 
     def store(self, b: Batch, lo: int, hi: int) -> None:
         for name in ("pos", "vel", "w", "x", "s", "y", "rnd", "p", "pold", "r", *_LEARNED):
@@ -173,6 +194,14 @@ class FloatLane(arrays.LaneArrays):
         )  # oldest first
 
     def run(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """n passes of STEPS' body: compiled where :func:`asn.batch.compiled.covers`
+        the configuration and the extension is built, else :meth:`run_numpy`."""
+        if self.compiled:
+            return batch_compiled.step(self, n, every, out, lo)
+        self.run_numpy(n, every, out, lo, hi)
+
+    def run_numpy(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """:meth:`run` in numpy: the reference the compiled step is held to."""
         config = self.config
         for t in range(1, n + 1):
             activation = self._calc_act()  # SENSE, CALC-ACT
@@ -221,6 +250,12 @@ class FloatLane(arrays.LaneArrays):
 
 # -- helpers ------------------------------------------------------------------------
 
+
+def _runs_compiled(config) -> bool:
+    """Whether a chunk of `config` runs compiled: covered, and the extension there."""
+    return batch_compiled.covers(config) and batch_compiled.engine() != "numpy"
+
+
 _LEARNED = ("trace_e", "trace_he", "critic_v", "critic_xbar", "delay_queue")
 """asn.batch.evaluation's arrays."""
 _LANE_ARRAYS = (
@@ -252,6 +287,8 @@ class HiddenLane(FixedLane):
     shortcuts). ACT, EVAL, STEPS' loop (TRACES on the schedule's readings)
     and the schedule's R (:mod:`asn.batch.evaluation`) are :class:`FixedLane`'s.
     """
+
+    prepared = True  # its scratch is made here
 
     def __init__(self, b: Batch, lo: int, hi: int):
         self.config = b.config

@@ -1,0 +1,176 @@
+"""The general lanes' step compiled: the extension asn.batch._general.
+
+Ports STEPS' loop body (block 317) of :mod:`asn.batch.general`'s fixed and
+float lanes for the configurations :func:`covers` accepts: SENSE (block
+313) by the ramps, with goal inputs and the velocity's ramps; CALC-ACT and
+CELLNC (block 305) with GAUSS (block 303); ACT in the four actuator modes
+and EVAL (block 313); REINF with the evaluation every step, every K or at
+the goal, UPDATE-WS (block 306); TRACES (block 308) and what STEPS records,
+k steps of a chunk of machines in one call. ``_general.c`` beside this file
+is the numpy lanes' arithmetic, cell for cell in fixed point and operation
+for operation in float64 (the tests hold the two equal on every array and
+recording); the numpy lanes stay the reference, and run every other
+configuration.
+
+Built as :mod:`asn.cells.compiled`'s step is (``setup.py``, optional, -O3,
+never for the build machine's CPU), with its loop for several instruction
+sets, the widest this CPU has picked at run time. The same environment
+variables steer it: ``ASN_ENGINE=numpy`` (the numpy lanes) and ``ASN_ISA``
+(``baseline``, ``avx2`` or ``avx512``). :func:`engine` names what steps a
+general chunk it covers: ``"c/<isa>"`` or ``"numpy"``
+(:func:`asn.batch.general_engine`).
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+from types import ModuleType
+
+import numpy as np
+
+from asn.core.config import Config
+
+__all__ = ["available", "covers", "engine", "isa", "load", "step"]
+
+_MODULE: ModuleType | None = None
+_TRIED = False
+_DEFAULT = Config().to_dict()
+_FREE = frozenset(
+    ("joints", "goal_inputs", "actuator", "max_step", "speed_limit", "arithmetic")
+    + ("evaluation", "eval_every", "goal_radius", "step_cost")
+    + ("boxes", "tilings", "tiles", "delay", "beta", "gamma", "critic_trace")
+)
+"""The options the compiled step reads (or that no covered configuration reads)."""
+_ACTUATORS = {"increment": 0, "variable": 1, "velocity": 2, "acceleration": 3}
+_EVALUATIONS = {"every-step": 0, "every": 1, "goal": 2}
+_ARRAYS = ("pos", "vel", "w", "x", "s", "y", "p", "pold", "r", "goal", "c", "std", "stepsize")
+_RECORDED = ("position", "payoff", "reinforcement", "distance2")
+
+
+def covers(config: Config) -> bool:
+    """Whether the compiled step runs `config` (else the numpy lane does): the ramps,
+    with or without goal inputs, any actuator, any number of joints, fixed or float,
+    evaluated every step, every K or at the goal; every other option at its 1982 value
+    (no hidden layer, obstacle, traces, critic or delay)."""
+    chosen = config.to_dict()
+    return config.evaluation in _EVALUATIONS and all(
+        value == _DEFAULT.get(name) for name, value in chosen.items() if name not in _FREE
+    )
+
+
+def load() -> ModuleType | None:
+    """The compiled step (``run``, ``isas``), or None where the build had no compiler
+    or ``ASN_ENGINE=numpy`` is set."""
+    global _MODULE, _TRIED
+    if os.environ.get("ASN_ENGINE", "").strip().lower() == "numpy":
+        return None
+    if not _TRIED:
+        _TRIED = True
+        try:
+            _MODULE = importlib.import_module("asn.batch._general")
+        except ImportError:
+            _MODULE = None
+    return _MODULE
+
+
+def available() -> list[str]:
+    """The instruction sets built that this CPU has, narrowest first ([] without the build)."""
+    module = load()
+    return [] if module is None else list(module.isas())
+
+
+def isa() -> str | None:
+    """``ASN_ISA`` if set, else the widest instruction set; None where numpy runs."""
+    names = available()
+    if not names:
+        return None
+    wanted = os.environ.get("ASN_ISA", "").strip().lower()
+    if not wanted:
+        return names[-1]
+    if wanted not in names:
+        raise ValueError(f"ASN_ISA={wanted} is not available here; choose from {', '.join(names)}")
+    return wanted
+
+
+def engine() -> str:
+    """What steps a covered general chunk: ``"c/<isa>"`` or ``"numpy"``."""
+    name = isa()
+    return "numpy" if name is None else "c/" + name
+
+
+def _address(array: np.ndarray, dtype, shape: tuple[int, ...]) -> int:
+    """The data address of a C-contiguous, writeable array of that dtype and shape, checked."""
+    if array.dtype != dtype or array.shape != shape or not array.flags.c_contiguous:
+        raise ValueError(
+            f"expected a contiguous {np.dtype(dtype)} array {shape}, got "
+            f"{array.dtype} {array.shape}"
+        )
+    if not array.flags.writeable:
+        raise ValueError("the step's arrays must be writeable")
+    return int(array.ctypes.data)
+
+
+def _shapes(config: Config, k: int) -> dict[str, tuple[int, ...]]:
+    joints, inputs = config.joints, config.inputs
+    rows = {"w": (joints, inputs, k), "x": (inputs, k)}
+    rows.update({name: (joints, k) for name in ("pos", "vel", "s", "y", "goal")})
+    return rows
+
+
+def _lane_addresses(lane, k: int) -> list[int]:
+    """The lane's arrays' addresses in the C's order; Y is the signs in fixed point."""
+    shapes = _shapes(lane.config, k)
+    kind = np.float64 if lane.float else np.int16
+    found = []
+    for name in _ARRAYS:
+        array = lane.sgn if name == "y" and not lane.float else getattr(lane, name)
+        cells = name in ("goal", "c", "std", "stepsize")
+        found.append(_address(array, np.int16 if cells else kind, shapes.get(name, (k,))))
+    found.append(_address(lane.rnd, np.int64, (k,)))
+    return found
+
+
+def _records(out: dict | None, every: int, n: int, lo: int, k: int, lane) -> tuple[int, list[int]]:
+    """The batch's size and the recording's four addresses (0 where not recorded)."""
+    if not every or not out:
+        return 0, [0, 0, 0, 0]
+    total = next(iter(out.values())).shape[1]
+    if not 0 <= lo <= lo + k <= total:
+        raise ValueError(f"machines {lo}..{lo + k} are not in a recording of {total}")
+    rows, joints = n // every, lane.config.joints
+    kind = np.float64 if lane.float else np.int16
+    addresses = []
+    for name in _RECORDED:
+        if name not in out:
+            addresses.append(0)
+            continue
+        shape = (rows, total, joints) if name == "position" else (rows, total)
+        addresses.append(_address(out[name], np.float64 if name == "distance2" else kind, shape))
+    return total, addresses
+
+
+def step(lane, n: int, every: int = 0, out: dict | None = None, lo: int = 0) -> None:
+    """n passes of STEPS' body over a covered general lane's k machines, in place.
+
+    `lane` is a :class:`asn.batch.general.FixedLane` or ``FloatLane`` (its
+    arrays machines last, contiguous; ``start`` the batch's NSTEPS before the
+    call). Records every `every` steps into ``out`` at machines lo..lo+k.
+    Raises RuntimeError where the extension is not there (see :func:`load`).
+    """
+    module, name = load(), isa()
+    if module is None or name is None:
+        raise RuntimeError("the compiled general step is not built here (or ASN_ENGINE=numpy)")
+    config: Config = lane.config
+    if not covers(config):
+        raise ValueError("the compiled general step does not cover this configuration")
+    k = lane.rnd.shape[0]
+    addresses = _lane_addresses(lane, k)
+    total, recorded = _records(out, every, n, lo, k, lane)
+    params = (
+        *(config.joints, config.inputs, k, n, every, lo, total, lane.start),
+        *(_ACTUATORS[config.actuator], config.max_step, config.speed_limit),
+        *(int(config.goal_inputs), _EVALUATIONS[config.evaluation], config.eval_every),
+        *(config.goal_radius, config.step_cost),
+    )
+    module.run(name, lane.float, params, [*addresses, *recorded])
