@@ -1,0 +1,242 @@
+"""The compiled general step (asn.batch.compiled) against the numpy lanes, bit for bit."""
+
+import os
+
+import numpy as np
+import pytest
+
+import asn.batch
+from asn.batch import Batch
+from asn.batch import compiled as batch_compiled
+from asn.batch.general import FixedLane, FloatLane, HiddenLane
+from asn.core.config import Config
+from support.compiled_general import ISAS, RECORD, assert_equal, batch_maker, built
+
+ARITHMETICS = ("fixed", "float")
+ACTUATORS = ("increment", "variable", "velocity", "acceleration")
+
+# -- equality, option by option ---------------------------------------------------
+
+
+def _name(options: dict) -> str:
+    return ",".join(f"{k}={v}" for k, v in options.items())
+
+
+COVERED = [
+    {"joints": 2},
+    {"goal_inputs": True},
+    {"goal_inputs": True, "joints": 1},
+    {"actuator": "variable", "max_step": 3},
+    {"actuator": "velocity", "speed_limit": 7},
+    {"actuator": "acceleration", "speed_limit": 2, "goal_inputs": True},
+    {"evaluation": "every", "eval_every": 3},
+    {"evaluation": "every", "eval_every": 25, "actuator": "variable"},
+    {"evaluation": "goal", "goal_radius": 20, "step_cost": 3},
+    {"evaluation": "goal", "goal_radius": 0, "actuator": "velocity"},
+    {"joints": 8, "actuator": "acceleration", "speed_limit": 100},
+]
+
+
+@built
+@pytest.mark.parametrize("arithmetic", ARITHMETICS)
+@pytest.mark.parametrize("options", COVERED, ids=_name)
+def test_each_option_equals_the_numpy_lane(options, arithmetic):
+    options = {**options, "arithmetic": arithmetic}
+    want = assert_equal(batch_maker(options, 300, seed=len(str(options)), chunk=128), 40, every=3)
+    assert (want.weights != 0).any()
+
+
+@built
+@pytest.mark.parametrize("arithmetic", ARITHMETICS)
+@pytest.mark.parametrize(
+    "n, chunk",
+    [(1, 1), (1, 4096), (3, 2), (255, 4096), (256, 256), (257, 4096), (513, 100), (777, 300)],
+)
+def test_sizes_and_chunk_edges(n, chunk, arithmetic):
+    """N=1, odd N, the C block's edge (256) and chunks that cut it."""
+    options = {"goal_inputs": True, "actuator": "acceleration", "arithmetic": arithmetic}
+    assert_equal(batch_maker(options, n, seed=n + chunk, chunk=chunk), 13, every=2, calls=2)
+
+
+@built
+@pytest.mark.parametrize("arithmetic", ARITHMETICS)
+@pytest.mark.parametrize("actuator", ACTUATORS)
+def test_the_frozen_runs_c_0_std_0(actuator, arithmetic):
+    options = {"actuator": actuator, "arithmetic": arithmetic, "goal_inputs": True}
+
+    def make():
+        b = batch_maker(options, 200, seed=9)()
+        b.steps(50)
+        b.c, b.std = 0, 0
+        b.move_to((-20, 17, 5))
+        return b
+
+    want = assert_equal(make, 30, every=1, record=("position", "payoff"))
+    assert len({tuple(p) for p in want.position.tolist()}) > 1
+
+
+@built
+@pytest.mark.parametrize(
+    "every, record, steps",
+    [
+        (0, RECORD, 9),
+        (1, ("position",), 9),
+        (4, ("payoff", "distance2"), 9),  # 2 rows, a step past the last
+        (9, ("reinforcement",), 9),
+        (10, RECORD, 9),  # no row at all
+    ],
+)
+@pytest.mark.parametrize("arithmetic", ARITHMETICS)
+def test_recordings(every, record, steps, arithmetic):
+    options = {"joints": 4, "actuator": "velocity", "arithmetic": arithmetic}
+    assert_equal(batch_maker(options, 90, seed=every, chunk=40), steps, every=every, record=record)
+
+
+@built
+@pytest.mark.parametrize("arithmetic", ARITHMETICS)
+@pytest.mark.parametrize("every", [2, 7, 10])
+def test_every_k_reads_nsteps_as_unsigned_across_the_wrap(every, arithmetic):
+    """NSTEPS from 32,760 on: the readings follow the wrapped, unsigned count."""
+    options = {"evaluation": "every", "eval_every": every, "arithmetic": arithmetic}
+    make = batch_maker(options, 50, seed=every, nsteps=32760)
+    want = assert_equal(make, 5, every=1, record=("reinforcement",), calls=4)
+    assert want.nsteps == -32756
+
+
+@built
+@pytest.mark.parametrize("actuator", ACTUATORS)
+def test_wraps_of_every_cell(actuator):
+    """Far starts and goals, big steps, C and STD at the cell's ends: P, R, W and X wrap."""
+    ends = np.array([-32768, 32767, -32767, 32766, 0, 1, -1])
+    n = 600
+
+    def make():
+        rng = np.random.default_rng(7)
+        return Batch(
+            rng.integers(0, 65536, n),
+            rng.choice(ends, (n, 3)),
+            rng.choice(ends, (n, 3)),
+            rng.choice(ends, n),
+            rng.choice(ends, n),
+            rng.choice(np.array([-32768, 32767, 300, -1, 0]), n),
+            r=rng.choice(ends, n),
+            actuator=actuator,
+            goal_inputs=True,
+            max_step=100,
+            speed_limit=100,
+        )
+
+    want = assert_equal(make, 20, every=5)
+    assert (want.payoff < 0).any() and (np.abs(want.weights) > 20000).any()
+
+
+@built
+@pytest.mark.parametrize("evaluation", ["goal", "every"])
+def test_float_far_positions_and_schedules(evaluation):
+    """Float arms far outside the workspace, big STEPSIZEs: the goal's -100 and the readings."""
+    options = {"arithmetic": "float", "evaluation": evaluation, "actuator": "variable"}
+    want = assert_equal(batch_maker(options, 120, seed=3, spread=400), 30, every=5)
+    assert (want.reinforcement != 0).any()
+
+
+# -- which path runs -----------------------------------------------------------------
+
+COVERS = [
+    ({}, True),
+    ({"joints": 5, "goal_inputs": True, "arithmetic": "float"}, True),
+    ({"actuator": "acceleration", "speed_limit": 9, "max_step": 3}, True),
+    ({"evaluation": "every", "eval_every": 4}, True),
+    ({"evaluation": "goal", "goal_radius": 9, "step_cost": 2}, True),
+    ({"boxes": 7, "tilings": 2, "tiles": 3, "delay": 4}, True),  # sizes nothing covered reads
+    ({"encoder": "boxes"}, False),
+    ({"encoder": "tiles"}, False),
+    ({"hidden": 2}, False),
+    ({"obstacle": ((20, 30), (-40, 40), (-5, 5))}, False),
+    ({"trace": 90}, False),
+    ({"critic": True}, False),
+    ({"evaluation": "delayed"}, False),
+    ({"evaluation": "every", "critic": True, "critic_kind": "payoff"}, False),
+]
+
+
+@pytest.mark.parametrize("options, covered", COVERS)
+def test_the_predicate_that_chooses_the_compiled_step(options, covered):
+    assert batch_compiled.covers(Config.from_options(**options)) is covered
+
+
+def test_an_option_the_predicate_does_not_know_is_not_covered(monkeypatch):
+    """An option added later (not in the free list) at another value falls back to numpy."""
+    config = Config(joints=2)
+    monkeypatch.setattr(Config, "to_dict", lambda self: {"joints": 2, "newcomer": 1})
+    assert not batch_compiled.covers(config)
+
+
+@built
+@pytest.mark.parametrize(
+    "options, lane, compiled",
+    [
+        ({"joints": 2}, FixedLane, True),
+        ({"arithmetic": "float"}, FloatLane, True),
+        ({"encoder": "boxes"}, FixedLane, False),
+        ({"arithmetic": "float", "trace": 50}, FloatLane, False),
+        ({"hidden": 2}, HiddenLane, False),
+    ],
+)
+def test_a_chunk_runs_compiled_as_the_predicate_says(options, lane, compiled):
+    b = Batch([1, 2, 3], **options)
+    chunk = b.engine(b, 0, 3)
+    assert type(chunk) is lane and chunk.compiled is compiled
+
+
+@built
+def test_asn_engine_numpy_forces_the_numpy_lanes(monkeypatch):
+    monkeypatch.setenv("ASN_ENGINE", "numpy")
+    assert asn.batch.general_engine() == "numpy" and batch_compiled.load() is None
+    b = Batch([1, 2, 3], (10, 10), joints=2)
+    assert b.engine(b, 0, 3).compiled is False
+    with pytest.raises(RuntimeError, match="not built here"):
+        batch_compiled.step(b.engine(b, 0, 3), 1)
+
+
+@built
+def test_the_engine_names_the_widest_isa_or_the_one_asked_for(monkeypatch):
+    monkeypatch.delenv("ASN_ENGINE", raising=False)
+    monkeypatch.delenv("ASN_ISA", raising=False)
+    assert asn.batch.general_engine() == "c/" + ISAS[-1]
+    assert batch_compiled.available() == ISAS and ISAS[0] == "baseline"
+    monkeypatch.setenv("ASN_ISA", "baseline")
+    assert asn.batch.general_engine() == "c/baseline"
+    monkeypatch.setenv("ASN_ISA", "sse9")
+    with pytest.raises(ValueError, match="ASN_ISA=sse9 is not available here"):
+        batch_compiled.isa()
+
+
+@built
+def test_the_step_refuses_an_uncovered_lane_and_wrong_arrays():
+    b = Batch([1, 2, 3], (10, 10, 10), encoder="boxes")
+    with pytest.raises(ValueError, match="does not cover"):
+        batch_compiled.step(b.engine(b, 0, 3), 1)
+    b = Batch([1, 2, 3], (10, 10), joints=2)
+    lane = b.engine(b, 0, 3)
+    lane.w = lane.w.astype(np.int32)
+    with pytest.raises(ValueError, match="expected a contiguous int16 array"):
+        batch_compiled.step(lane, 1)
+    lane = b.engine(b, 0, 3)
+    lane.p.flags.writeable = False
+    with pytest.raises(ValueError, match="writeable"):
+        batch_compiled.step(lane, 1)
+    lane = b.engine(b, 0, 3)
+    out = {"payoff": np.zeros((1, 2), np.int16)}
+    with pytest.raises(ValueError, match="machines 0..3 are not in a recording of 2"):
+        batch_compiled.step(lane, 1, every=1, out=out)
+
+
+def test_without_the_extension_the_engine_is_numpy(monkeypatch):
+    monkeypatch.delenv("ASN_ENGINE", raising=False)
+    monkeypatch.setattr(batch_compiled, "_TRIED", True)
+    monkeypatch.setattr(batch_compiled, "_MODULE", None)
+    assert batch_compiled.engine() == "numpy" and batch_compiled.available() == []
+    b = Batch([1, 2, 3], (10, 10), joints=2)
+    assert b.engine(b, 0, 3).compiled is False
+    b.steps(3)  # the numpy lane steps it
+    assert os.environ.get("ASN_ENGINE") is None
