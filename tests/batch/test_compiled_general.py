@@ -1,6 +1,7 @@
 """The compiled general step (asn.batch.compiled) against the numpy lanes, bit for bit."""
 
 import os
+import random
 
 import numpy as np
 import pytest
@@ -11,6 +12,7 @@ from asn.batch import compiled as batch_compiled
 from asn.batch.general import FixedLane, FloatLane, HiddenLane
 from asn.core.config import Config
 from support.compiled_general import ISAS, RECORD, assert_equal, batch_maker, built
+from support.general_lanes import assert_same, batch, machines, random_run, run_both
 
 ARITHMETICS = ("fixed", "float")
 ACTUATORS = ("increment", "variable", "velocity", "acceleration")
@@ -240,3 +242,25 @@ def test_without_the_extension_the_engine_is_numpy(monkeypatch):
     assert b.engine(b, 0, 3).compiled is False
     b.steps(3)  # the numpy lane steps it
     assert os.environ.get("ASN_ENGINE") is None
+
+
+# -- against the scalar machine, on either path ---------------------------------------
+
+
+@pytest.mark.parametrize(
+    "options",
+    [
+        {"goal_inputs": True, "actuator": "acceleration"},  # compiled where built
+        {"evaluation": "goal", "actuator": "variable", "joints": 2},  # compiled where built
+        {"hidden": 2},  # numpy: the hidden lane makes its own scratch
+        {"encoder": "boxes", "goal_inputs": True},  # numpy: the lane's scratch on first use
+        {"trace": 60, "evaluation": "every", "eval_every": 3},
+    ],
+    ids=_name,
+)
+def test_each_path_steps_as_the_scalar_machine(options):
+    run = random_run(random.Random(len(str(options))), options, 5)
+    b, ms = batch(run, options), machines(run, options)
+    for steps in (7, 1, 12):
+        run_both(b, ms, steps)
+        assert_same(b, ms)

@@ -117,7 +117,8 @@ static INLINE int reads(const params_t *pr, int64_t t)
 /* SENSE's two ramps of the cells `from` into rows 2i, 2i+1 of x:
    `p -100 75 star-slash 25 + CLAMP`, `p 100 75 star-slash 25 + CLAMP`
    (q in float32, exact: see asn.cells._step1982). */
-static INLINE void fixed_ramps(cell *restrict x0, cell *restrict x1, const cell *restrict p, int len)
+static INLINE void fixed_ramps(cell *restrict x0, cell *restrict x1, const cell *restrict p,
+                               int len)
 {
     for (int m = 0; m < len; m++) {
         cell q = (cell)(int32_t)((float)p[m] * 100.0f / 75.0f);
@@ -143,12 +144,16 @@ static INLINE void fixed_sense(const params_t *pr, const arrays_t *ar, int64_t m
                     len);
     if (pr->actuator != VELOCITY && pr->actuator != ACCELERATION) return;
     int64_t at = (pr->goal_inputs ? 4 : 2) * J;
-    int32_t limit = (int32_t)pr->speed_limit;
-    for (int64_t i = 0; i < J; i++) { /* `v -+50 L star-slash 50 + CLAMP` */
-        cell *restrict x0 = ROW(cell, ar->x, at + 2 * i), *restrict x1 = ROW(cell, ar->x, at + 2 * i + 1);
+    double limit = (double)pr->speed_limit;
+    /* `v -+50 L star-slash 50 + CLAMP`; the quotient in float64 is exact: the
+       product is, and the quotient (under 2^21) is at least 1/L from the next
+       integer past its truncation, more than a float64 step there */
+    for (int64_t i = 0; i < J; i++) {
+        cell *restrict x0 = ROW(cell, ar->x, at + 2 * i);
+        cell *restrict x1 = ROW(cell, ar->x, at + 2 * i + 1);
         const cell *restrict v = ROW(cell, ar->vel, i);
         for (int m = 0; m < len; m++) {
-            cell q = (cell)((int32_t)v[m] * 50 / limit);
+            cell q = (cell)(int32_t)((double)v[m] * 50.0 / limit);
             cell down = (cell)(50 - q), up = (cell)(q + 50);
             x0[m] = CLAMP(down);
             x1[m] = CLAMP(up);
@@ -202,9 +207,9 @@ static INLINE void fixed_act(const params_t *pr, const arrays_t *ar, const scrat
         case INCREMENT:
             for (int m = 0; m < len; m++) pos[m] = (cell)(pos[m] + (cell)(sg[m] * step[m]));
             break;
-        case VARIABLE:
+        case VARIABLE: /* `a s 100 star-slash` in float64, exact as the velocity's ramps */
             for (int m = 0; m < len; m++) {
-                cell d = (cell)((int32_t)q[m] * step[m] / 100);
+                cell d = (cell)(int32_t)((double)q[m] * (double)step[m] / 100.0);
                 pos[m] = (cell)(pos[m] + clip_cell(d, (cell)-most, most));
             }
             break;
@@ -341,7 +346,8 @@ static INLINE void float_calc_act(const params_t *pr, const arrays_t *ar, scratc
     for (int64_t j = 0; j < J; j++) {
         double *restrict s = ROW(double, ar->s, j);
         {
-            const double *restrict w = ROW(double, ar->w, j * N), *restrict x = ROW(double, ar->x, 0);
+            const double *restrict w = ROW(double, ar->w, j * N);
+            const double *restrict x = ROW(double, ar->x, 0);
             for (int m = 0; m < len; m++) s[m] = w[m] * x[m];
         }
         for (int64_t i = 1; i < N; i++) {
