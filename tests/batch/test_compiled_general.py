@@ -231,6 +231,20 @@ def test_the_step_refuses_an_uncovered_lane_and_wrong_arrays():
     out = {"payoff": np.zeros((1, 2), np.int16)}
     with pytest.raises(ValueError, match="machines 0..3 are not in a recording of 2"):
         batch_compiled.step(lane, 1, every=1, out=out)
+    out = {"payoff": np.zeros((1, 5), np.int16)}
+    with pytest.raises(ValueError, match="machines -1..2 are not in a recording of 5"):
+        batch_compiled.step(lane, 1, every=1, out=out, lo=-1)
+
+
+@built
+def test_a_call_with_every_but_nothing_to_record_only_steps():
+    b = Batch([1, 2, 3], (10, 10), joints=2)
+    lane = b.engine(b, 0, 3)
+    before = lane.pos.copy()
+    batch_compiled.step(lane, 2)
+    batch_compiled.step(lane, 2, every=1, out=None)
+    batch_compiled.step(lane, 2, every=1, out={})
+    assert (lane.pos != before).any()
 
 
 def test_without_the_extension_the_engine_is_numpy(monkeypatch):
