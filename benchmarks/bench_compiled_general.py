@@ -1,7 +1,8 @@
 """The compiled general step against the numpy general lanes, as ratios measured side by side.
 
 Run: python benchmarks/bench_compiled_general.py [--rounds 3] [--n 1024] [--steps 400]
-         [--experiments actuator,goal,arithmetic,critic] [--no-options]
+         [--options NAME,...] [--experiments actuator,goal,arithmetic,critic]
+         [--no-options] [--before TREE]
 
 Every measurement runs in a fresh process, the kinds in turn within a round
 (their order rotated round by round, so that a change in the machine's load
@@ -108,11 +109,11 @@ def spread(values) -> str:
     return f"{min(values):8.2f} {statistics.median(values):8.2f} {max(values):8.2f}"
 
 
-def bench_options(rounds: int, n: int, steps: int) -> None:
+def bench_options(rounds: int, n: int, steps: int, names) -> None:
     print(f"general lanes, N = {n}, {steps} steps, {rounds} rounds (CPU time, fresh processes)")
     print(f"{'option':22} {'kind':9} {'M/s min':>8} {'median':>8} {'max':>8}   ratio min/med/max")
     with tempfile.TemporaryDirectory() as folder:
-        for name in OPTIONS:
+        for name in names:
             rates: dict[str, list[float]] = {k: [] for k in KINDS}
             files = []
             for r in range(rounds):
@@ -175,6 +176,7 @@ def main(argv=None) -> None:
     parser.add_argument("--steps", type=int, default=400, help="steps a run (400)")
     parser.add_argument("--experiments", default=",".join(EXPERIMENTS), help="names, or ''")
     parser.add_argument("--no-options", action="store_true", help="skip the options' table")
+    parser.add_argument("--options", default=",".join(OPTIONS), help="the options' names")
     parser.add_argument("--before", type=Path, help="the tree to run the experiments before")
     parser.add_argument("--worker", nargs=4, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
@@ -182,7 +184,7 @@ def main(argv=None) -> None:
         name, n, steps, out = args.worker
         return worker(name, int(n), int(steps), out)
     if not args.no_options:
-        bench_options(args.rounds, args.n, args.steps)
+        bench_options(args.rounds, args.n, args.steps, args.options.split(","))
     names = [name for name in args.experiments.split(",") if name]
     if names:
         bench_experiments(names, args.rounds, args.before)
