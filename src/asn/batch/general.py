@@ -9,6 +9,16 @@ a call of its array word in :mod:`asn.batch.arrays`. :func:`asn.batch.batch.engi
 picks the lane: the 1982 lane (:mod:`asn.batch.lane1982`) for the listing's
 configuration, one of these for every other.
 
+Where the package was built with a C compiler, :class:`FixedLane` and
+:class:`FloatLane` hand a chunk whose configuration
+:func:`asn.batch.compiled.covers` accepts (the ramps, goal inputs, the four
+actuators, the evaluation every step, every K or at the goal) to the
+compiled step (:mod:`asn.batch.compiled`: the same words fused into one C
+loop, k steps a call, held equal to these by tests); every other
+configuration, and ``ASN_ENGINE=numpy``, runs the numpy words below (each
+lane's ``run_numpy``), which stay the reference;
+:func:`asn.batch.general_engine` says which runs.
+
 Fixed arithmetic (the default) is exact: cells are int16 arrays, whose
 ``+ - *`` wrap as FORTH's do, and the float32 shortcuts of
 :mod:`asn.batch.arrays` are used where
@@ -37,6 +47,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from asn.batch import arrays
+from asn.batch import compiled as batch_compiled
 from asn.batch import evaluation as batch_evaluation
 from asn.cells import cell
 from asn.cells import noise as noise_source
@@ -67,12 +78,21 @@ def __getattr__(name: str):
 class FixedLane(arrays.LaneArrays):
     """Up to CHUNK machines of a fixed-arithmetic batch, contiguous, with scratch."""
 
+    compiled = False  # stepped by asn.batch.compiled (a HiddenLane never is)
+    prepared = False  # the numpy words' scratch made (a HiddenLane makes its own)
+
     def __init__(self, b: Batch, lo: int, hi: int):
-        self.config = config = b.config
+        self.config = b.config
         _take(self, b, (*_LANE_ARRAYS, *_LEARNED), lo, hi)
         self.float, self.head, self.start = False, 0, b.nsteps
         self.sgn = (self.y // arrays.ON).astype(_I16)  # Y / 1.00
-        self.k = k = hi - lo
+        self.k = hi - lo
+        self.compiled = _runs_compiled(self.config)
+
+    def _numpy_scratch(self) -> None:
+        """The numpy words' tables, coders and scratch arrays (a compiled chunk needs none)."""
+        config, k = self.config, self.k
+        self.prepared = True
         self.gaussian = arrays.Gauss(self.std)
         self.update = arrays.UpdateWS(self.c, self.w.shape)
         self.code_positions = arrays.position_coder(config, k)
@@ -99,6 +119,16 @@ class FixedLane(arrays.LaneArrays):
 
     # -- STEPS' loop body (block 317) ----------------------------------------
     def run(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """n passes of STEPS' body: compiled where :func:`asn.batch.compiled.covers`
+        the configuration and the extension is built, else :meth:`run_numpy`."""
+        if self.compiled:
+            return batch_compiled.step(self, n, every, out, lo)
+        self.run_numpy(n, every, out, lo, hi)
+
+    def run_numpy(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """:meth:`run` word by word in numpy: the reference the compiled step is held to."""
+        if not self.prepared:
+            self._numpy_scratch()
         for t in range(1, n + 1):
             self.sense()
             self.calc_act()
@@ -170,6 +200,7 @@ class FloatLane(arrays.LaneArrays):
         self.rate = self.c / 1e4  # CEXP -4
         self.float, self.head, self.start = True, 0, b.nsteps
         self.streams = b.config.noise == "independent"
+        self.compiled = _runs_compiled(self.config)
 
     def store(self, b: Batch, lo: int, hi: int) -> None:
         for name in ("pos", "vel", "w", "x", "s", "y", "rnd", "p", "pold", "r", *_LEARNED, *_NOISE):
@@ -179,6 +210,14 @@ class FloatLane(arrays.LaneArrays):
         )  # oldest first
 
     def run(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """n passes of STEPS' body: compiled where :func:`asn.batch.compiled.covers`
+        the configuration and the extension is built, else :meth:`run_numpy`."""
+        if self.compiled:
+            return batch_compiled.step(self, n, every, out, lo)
+        self.run_numpy(n, every, out, lo, hi)
+
+    def run_numpy(self, n: int, every: int, out, lo: int, hi: int) -> None:
+        """:meth:`run` in numpy: the reference the compiled step is held to."""
         config = self.config
         for t in range(1, n + 1):
             activation = self._calc_act()  # SENSE, CALC-ACT
@@ -234,6 +273,12 @@ class FloatLane(arrays.LaneArrays):
 
 # -- helpers ------------------------------------------------------------------------
 
+
+def _runs_compiled(config) -> bool:
+    """Whether a chunk of `config` runs compiled: covered, and the extension there."""
+    return batch_compiled.covers(config) and batch_compiled.engine() != "numpy"
+
+
 _LEARNED = ("trace_e", "trace_he", "critic_v", "critic_xbar", "delay_queue")
 """asn.batch.evaluation's arrays."""
 _NOISE = ("noise_key", "noise_count")
@@ -267,6 +312,8 @@ class HiddenLane(FixedLane):
     shortcuts). ACT, EVAL, STEPS' loop (TRACES on the schedule's readings)
     and the schedule's R (:mod:`asn.batch.evaluation`) are :class:`FixedLane`'s.
     """
+
+    prepared = True  # its scratch is made here
 
     def __init__(self, b: Batch, lo: int, hi: int):
         self.config = b.config
