@@ -607,7 +607,7 @@ def reached_figure(document: dict):
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set(
         xlabel=f"episode ({document['episode_steps']} learning steps each)",
-        ylabel=f"share within {document['radius']:g} of the goal",
+        ylabel=document.get("success", f"share within {document['radius']:g} of the goal"),
         title=f"the obstacle task, {document['states']:,} RND states",
     )
     ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1.0))

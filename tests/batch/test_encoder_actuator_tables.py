@@ -20,7 +20,15 @@ from asn.core import actuators, encoders
 from asn.core.actuators import ACTUATOR_FORMS
 from asn.core.config import ACTUATORS, ENCODERS, Config
 from asn.core.encoders import ENCODER_FORMS
-from support.general_lanes import SMALL, assert_same, batch, machines, random_run, run_both
+from support.general_lanes import (
+    MOST_JOINTS,
+    SMALL,
+    assert_same,
+    batch,
+    machines,
+    random_run,
+    run_both,
+)
 
 PAIRS = [
     (encoder, actuator, arithmetic)
@@ -48,7 +56,7 @@ def test_batch_equals_machine_for_every_encoder_and_actuator(encoder, actuator, 
     rng = random.Random(f"{encoder} {actuator} {arithmetic}")
     for goal_inputs in (False, True):
         options = sized(encoder, actuator, rng, arithmetic=arithmetic, goal_inputs=goal_inputs)
-        options["joints"] = rng.randint(1, 4)
+        options["joints"] = rng.randint(1, MOST_JOINTS.get(encoder, 4))
         run = random_run(rng, options, 3)
         b, ms = batch(run, options, chunk=2), machines(run, options)
         assert_same(b, ms)

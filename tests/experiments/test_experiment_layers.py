@@ -18,30 +18,37 @@ from asn.experiments import layers
 STATES = [45974, 0, 12345, 65535]
 
 
+def in_region(position):
+    return all(abs(p - g) <= layers.GOAL_RADIUS for p, g in zip(position, layers.GOAL, strict=True))
+
+
 def scalar_run(rnd, network, episodes, episode_steps):
-    """The method on one Machine: per episode (reached, first step, end distance)."""
-    m = Machine(rnd, c=100, std=200, **layers.NETWORKS[network])
+    """The method on one Machine: per episode (reached, first step, end
+    distance, within RADIUS), and per start the frozen run's (reached, distance, near)."""
+    m = Machine(rnd, c=100, std=200, **layers.network_config(network).to_dict())
     m.r = 13
     m.move_to(*layers.STARTS[0])
     m.init()
     out = []
     for e in range(episodes):
         m.move_to(*layers.STARTS[e % len(layers.STARTS)])
-        first = 0
+        first, close = 0, False
         for t in range(1, episode_steps + 1):
             m.step()
-            if not first and math.dist(m.position, layers.GOAL) <= layers.RADIUS:
+            if not first and in_region(m.position):
                 first = t
-        out.append((first > 0, first, math.dist(m.position, layers.GOAL)))
+            close = close or math.dist(m.position, layers.GOAL) <= layers.RADIUS
+        out.append((first > 0, first, math.dist(m.position, layers.GOAL), close))
     m.c, m.std = 0, 0
     frozen = []
     for start in layers.STARTS:
         m.move_to(*start)
-        near = False
+        near, inside = False, False
         for _ in range(layers.FROZEN_STEPS):
             m.step()
             near = near or math.dist(m.position, layers.GOAL) <= layers.RADIUS
-        frozen.append((near, math.dist(m.position, layers.GOAL)))
+            inside = inside or in_region(m.position)
+        frozen.append((inside, math.dist(m.position, layers.GOAL), near))
     return out, frozen
 
 
@@ -52,19 +59,29 @@ def short(monkeypatch):
 
 
 @pytest.mark.parametrize(
-    "network", ["one layer", "two layers, H=4", "two layers, H=8, critic", "one layer, no obstacle"]
+    "network",
+    [
+        "one layer",
+        "two layers, H=4",
+        "two layers, H=8, critic",
+        "one layer, no obstacle",
+        "detour, one layer, no wall",
+    ],
 )
 def test_the_figures_are_the_scalar_machines(network, short):
     got = layers.run_network(STATES, network, episodes=3, episode_steps=300)
     if network == "one layer, no obstacle":
         assert got["reached"].any() and (got["steps"] > 1).any()  # something to count
+        assert (got["reached"] != got["near"]).any()  # the region is not the ball
     for k, rnd in enumerate(STATES):
         episodes, frozen = scalar_run(rnd, network, 3, 300)
         assert got["reached"][:, k].tolist() == [e[0] for e in episodes]
         assert got["steps"][:, k].tolist() == [e[1] for e in episodes]
         assert got["end"][:, k].tolist() == pytest.approx([e[2] for e in episodes], abs=1e-12)
+        assert got["near"][:, k].tolist() == [e[3] for e in episodes]
         assert got["frozen_reached"][:, k].tolist() == [f[0] for f in frozen]
         assert got["frozen_distance"][:, k].tolist() == pytest.approx([f[1] for f in frozen])
+        assert got["frozen_near"][:, k].tolist() == [f[2] for f in frozen]
 
 
 def test_the_task_is_the_documented_one():
@@ -85,8 +102,10 @@ def test_the_task_is_the_documented_one():
         "detour, one layer": 0,
         "detour, one layer, ACE": 0,
         "detour, two layers, H=8, ACE": 8,
+        "detour, one layer, no wall": 0,
     }
     assert layers.network_config("one layer, no obstacle").obstacle is None
+    assert layers.network_config("detour, one layer, no wall").obstacle is None
     critics = [name for name in layers.NETWORKS if layers.network_config(name).critic]
     assert critics[:2] == ["one layer, critic", "two layers, H=8, critic"]
     for name in critics[2:]:  # the detour's: BSA83's ACE with gamma 0.99
@@ -96,7 +115,8 @@ def test_the_task_is_the_documented_one():
     for name in detours:  # +100 within 5 of the goal, -1 a step
         config = layers.network_config(name)
         assert (config.evaluation, config.goal_radius, config.step_cost) == ("goal", 5, 1)
-        assert config.obstacle == layers.OBSTACLE and config.trace == 0
+        assert config.trace == 0
+        assert (config.obstacle == layers.OBSTACLE) == (not name.endswith("no wall"))
     for name in critics[:2]:  # BSA83's critic, every step evaluated, no traces
         config = layers.network_config(name)
         assert (config.beta, config.gamma, config.critic_trace) == (50, 95, 80)
@@ -121,22 +141,41 @@ def test_the_task_blocks_every_straight_way():
 
 
 def test_a_row_counts_what_it_says():
+    from asn.experiments.measures import evidence, share_evidence
+
+    rnds = np.array([45974, 0, 12345, 65535])
     result = {
+        "rnd": rnds,
         "reached": np.array([[True, False, False, False], [True, True, False, False]]),
         "steps": np.array([[3, 0, 0, 0], [10, 30, 0, 0]]),
         "end": np.array([[1.0, 9.0, 9.0, 9.0], [2.0, 4.0, 6.0, 8.0]]),
+        "near": np.array([[False, False, False, False], [True, False, False, False]]),
         "frozen_reached": np.array([[True, False, False, False]]),
+        "frozen_near": np.array([[False, False, False, True]]),
         "frozen_distance": np.array([[1.0, 2.0, 3.0, 4.0]]),
     }
     row = layers._row("two layers, H=8", result)
-    assert row["reached_last_interval"] == (0.0, 1.0)  # 2 of 4 reached: resampled
+    assert row["reached_last"] == share_evidence([True, True, False, False], rnds)
+    assert row["reached_last"]["share"] == 0.5 and row["reached_last"]["n"] == 4
     assert row["reached_by_episode"] == [0.25, 0.5]
-    assert (row["reached_first"], row["reached_last"], row["reached_ever"]) == (0.25, 0.5, 0.5)
+    assert (row["reached_first"], row["reached_ever"]) == (0.25, 0.5)
+    assert row["reached_runs"] == [3, 8] and (row["states"], row["episodes"]) == (4, 2)
     assert row["steps_last"]["median"] == 20.0 and row["end_last"]["median"] == 5.0
-    assert row["frozen_reached"] == 0.25 and row["distance"]["median"] == 2.5
-    assert row["hidden"] == 8 and row["obstacle"] is True
+    assert row["frozen_reached"]["share"] == 0.25 and row["distance"]["median"] == 2.5
+    assert row["frozen_reached"] == share_evidence(result["frozen_reached"], rnds)
+    assert row["distance"]["interval"] == evidence(result["frozen_distance"], rnds)["interval"]
+    assert (
+        row["distance"]["n_effective"] == evidence(result["frozen_distance"], rnds)["n_effective"]
+    )
+    assert (row["near_last"], row["frozen_near"]) == (0.25, 0.25)
+    assert row["hidden"] == 8 and row["obstacle"] is True and row["encoder"] == "ramps"
     result["reached"][-1] = False
     assert layers._row("one layer", result)["steps_last"] is None
+    control = layers._control_row(result)
+    assert control["encoder"] == "q-boxes" and control["first_episode"] == 1
+    assert control["runs"] == rnds.tolist() and control["arithmetic"] is None
+    result["reached"][:] = False
+    assert layers._control_row(result)["first_episode"] == 0
 
 
 def test_the_refusals():
@@ -208,14 +247,26 @@ def test_the_command_prints_its_table_and_a_rerun_agrees(command_runs):
     assert told.startswith(first)  # the rerun's table, then a line for each file
     assert sorted(told[len(first) :].splitlines()) == [f"wrote {folder / n}" for n in written]
     lines = first.splitlines()
-    block = 3 + len(layers.NETWORKS) + 2  # blank, arithmetic, header; networks; control, bound
-    assert len(lines) == 3 + 2 * block + 9
+    document = json.loads((folder / "layers.json").read_text())
+    # blank, arithmetic, header; networks; the rows beside the control; control, bound
+    beside = {"fixed": [*layers.BUDGET_ROWS, *layers.TABLE_ROWS], "float": [*layers.BUDGET_ROWS]}
+    blocks = {kind: 3 + len(layers.NETWORKS) + len(beside[kind]) + 2 for kind in beside}
+    tail = layers._legend(document) + layers._control_note(document)
+    assert len(lines) == 3 + sum(blocks.values()) + len(tail)
+    assert lines[len(lines) - len(tail) :] == tail
     assert "3 RND states" in lines[0] and "2 episodes of 40" in lines[1]
-    for kind, at in (("fixed", 3), ("float", 3 + block)):
+    for kind, at in (("fixed", 3), ("float", 3 + blocks["fixed"])):
         assert lines[at : at + 3] == ["", f"{kind}:", layers._header(False)]
-        names = [line[: layers.NAME].rstrip() for line in lines[at + 3 : at + block]]
-        assert names == [*layers.NETWORKS, layers.CONTROL, "perfect controller (bound)"]
+        names = [line[: layers.NAME].rstrip() for line in lines[at + 3 : at + blocks[kind]]]
+        assert names == [
+            *layers.NETWORKS,
+            *beside[kind],
+            layers.CONTROL,
+            "perfect controller (bound)",
+        ]
     assert max(map(len, lines)) <= 80
+    assert "1.5 times the ASN's learning" in first  # 3 control episodes against 2
+    assert "Q's table, one layer, fixed 0/4" in first
     shown = wide[1].splitlines()
     assert max(map(len, shown)) > 80 and "float:" in shown and "fixed:" not in shown
     assert layers.CONTROL not in wide[1]
@@ -228,7 +279,18 @@ def test_the_json_and_the_figures(command_runs):
     assert document["experiment"] == "layers" and document["task"] == "obstacle"
     assert document["obstacle"] == [[15, 25], [-40, 40], [-40, 40]]
     assert [row["network"] for row in document["rows"]] == [*layers.NETWORKS] * 2
-    assert [row["arithmetic"] for row in document["rows"]] == ["fixed"] * 10 + ["float"] * 10
+    assert [row["arithmetic"] for row in document["rows"]] == ["fixed"] * 11 + ["float"] * 11
+    assert [(row["network"], row["arithmetic"]) for row in document["control_rows"]] == [
+        *((name, "fixed") for name in (*layers.BUDGET_ROWS, *layers.TABLE_ROWS)),
+        *((name, "float") for name in layers.BUDGET_ROWS),
+    ]
+    assert [row["episodes"] for row in document["control_rows"]] == [3, 3, 2, 2, 3, 3]
+    assert all(row["states"] == 2 for row in document["control_rows"])
+    assert document["budget"] == {"steps": 80, "control_steps": 120, "ratio": 1.5}
+    for row in document["rows"] + document["control_rows"] + [document["control"]]:
+        for figure in ("reached_last", "frozen_reached", "distance"):
+            assert {"n", "n_effective", "interval"} <= set(row[figure])
+            assert 0 < row[figure]["n_effective"] <= row[figure]["n"] == row["states"]
     assert all(len(row["reached_by_episode"]) == 2 for row in document["rows"])
     assert len(document["control"]["reached_by_episode"]) == 3  # its own episodes
     assert document["control"]["episodes"] == 3
@@ -313,13 +375,15 @@ def test_the_control_learns_a_way_it_is_shown():
 
 
 def test_the_control_gets_round_a_small_wall(monkeypatch):
-    """A wall in front of the goal box, 13 steps round: Q-learning gets round."""
+    """A wall in front of the goal box, 11 steps round into the region: Q-learning gets round."""
     monkeypatch.setattr(layers, "OBSTACLE", ((7, 9), (-6, 6), (-6, 6)))
     monkeypatch.setattr(layers, "STARTS", ((14, 0, 0),))
-    assert layers.perfect_steps(layers.STARTS, low=-30, high=40) == [13]
+    assert layers.perfect_steps(layers.STARTS, low=-30, high=40) == [11]
     got = layers.run_control([1], episodes=100, episode_steps=200)
-    reached = got["reached"][:, 0]
-    assert not reached[:20].any() and reached[50:].sum() >= 15
+    reached, steps = got["reached"][:, 0], got["steps"][:, 0]
+    assert reached[:20].sum() <= 5 and reached[50:].all()  # 5 of the first 20, then every one
+    assert np.median(steps[80:]) < np.median(steps[:20][reached[:20]]) / 1.5  # and sooner
+    assert got["frozen_reached"].all()
 
 
 # -- the method's edges, as tables -------------------------------------------------------
@@ -332,16 +396,18 @@ def test_the_control_gets_round_a_small_wall(monkeypatch):
 # machine-steps, and the rows of a chunked run against each network's own.
 
 from asn.experiments.common import summary  # noqa: E402
+from asn.experiments.measures import evidence  # noqa: E402
 
 # -- the frozen runs on a scripted batch ------------------------------------------------
 
 
 class ScriptedBatch:
-    """A batch whose frozen runs give the squared distances of SCRIPT.
+    """A batch whose frozen runs walk the positions of SCRIPT.
 
-    SCRIPT[start index] is (steps, machines) of distance2 after each step;
-    steps(n, every=k) returns the rows of the steps numbered k, 2k, ... as
-    asn.batch.Batch.steps does, and remembers C and STD at the time.
+    SCRIPT[start index] is (steps, machines, joints) of positions after each
+    step; steps(n, every=k) returns them and their squared distances, the
+    rows of the steps numbered k, 2k, ... as asn.batch.Batch.steps does, and
+    remembers C and STD at the time.
     """
 
     def __init__(self, script, positions):
@@ -354,22 +420,24 @@ class ScriptedBatch:
         self.start = layers.STARTS.index(tuple(start))
 
     def steps(self, n, *, every, record):
-        assert record == ("distance2",)
+        assert record == ("position", "distance2")
         self.told.append((self.start, n, self.c, self.std))
-        rows = np.asarray(self.script[self.start], dtype=np.float64)[:n]
-        return {"distance2": rows[every - 1 :: every]}
+        rows = np.asarray(self.script[self.start], dtype=np.int64)[:n][every - 1 :: every]
+        return {"position": rows, "distance2": (rows.astype(np.float64) ** 2).sum(axis=-1)}
 
     @property
     def position(self):
         return np.asarray(self.positions[self.start])
 
 
-# 3 frozen steps, 2 machines, for each of the 4 starts
+# 3 frozen steps, 2 machines, for each of the 4 starts: the region is the cube
+# |p| <= 5 per joint, the old test the ball d <= 5
+FAR = [9, 0, 0]
 SCRIPT = [
-    [[25.0, 81.0], [36.0, 81.0], [49.0, 81.0]],  # machine 0 at 5.0 on step 1 only
-    [[81.0, 81.0], [81.0, 16.0], [81.0, 81.0]],  # machine 1 at 4.0 on step 2 only
-    [[25.01, 81.0], [36.0, 81.0], [81.0, 25.0]],  # machine 0 never; machine 1 on step 3
-    [[81.0, 0.0], [81.0, 0.0], [81.0, 0.0]],  # machine 1 at the goal throughout
+    [[[5, 0, 0], FAR], [[6, 0, 0], FAR], [[7, 0, 0], FAR]],  # 0: in both on step 1 only
+    [[FAR, FAR], [FAR, [0, 4, 0]], [FAR, FAR]],  # 1: in both on step 2 only
+    [[[5, 5, 5], FAR], [[6, 0, 0], FAR], [FAR, [-5, -5, -5]]],  # the cube's corners only
+    [[FAR, [0, 0, 0]], [FAR, [0, 0, 0]], [[6, 5, 5], [0, 0, 0]]],  # 1 at the goal; 0 never
 ]
 POSITIONS = [
     [[3, 4, 0], [0, 0, 0]],
@@ -387,7 +455,13 @@ def test_the_frozen_runs_read_every_step_at_c_0_std_0(monkeypatch):
     assert got["frozen_reached"].tolist() == [
         [True, False],
         [False, True],
+        [True, True],
         [False, True],
+    ]
+    assert got["frozen_near"].tolist() == [
+        [True, False],
+        [False, True],
+        [False, False],
         [False, True],
     ]
     assert got["frozen_distance"].tolist() == [[5.0, 0.0], [0.0, 10.0], [3.0, 2.0], [12.0, 0.0]]
@@ -400,7 +474,7 @@ def scalar(rnd, network, episodes, episode_steps):
     """:func:`scalar_run` without each episode's end distance: (reached, first
     step) per episode, the frozen runs' (reached, distance) per start."""
     out, frozen = scalar_run(rnd, network, episodes, episode_steps)
-    return [(reached, first) for reached, first, _ in out], frozen
+    return [(reached, first) for reached, first, *_ in out], frozen
 
 
 EDGE_STATES = [45974, 0, 12345, 65535, 777, 31000]
@@ -444,7 +518,7 @@ def test_the_least_schedule_runs(monkeypatch):
     monkeypatch.setattr(layers, "FROZEN_STEPS", 1)
     document = layers.run(2, episodes=1, episode_steps=1, workers=1)
     assert (document["episodes"], document["episode_steps"], document["states"]) == (1, 1, 2)
-    assert [len(row["reached_by_episode"]) for row in document["rows"]] == [1] * 10
+    assert [len(row["reached_by_episode"]) for row in document["rows"]] == [1] * 11
 
 
 def test_progress_counts_every_machine_step(monkeypatch):
@@ -458,8 +532,8 @@ def test_progress_counts_every_machine_step(monkeypatch):
         control=False,
         progress=lambda done, total: told.append((done, total)),
     )
-    # 10 networks x 3 states x (2 x 3 learning + 4 starts x 2 frozen) machine-steps
-    assert told == [(42 * k, 420) for k in range(1, 11)]
+    # 11 networks x 3 states x (2 x 3 learning + 4 starts x 2 frozen) machine-steps
+    assert told == [(42 * k, 462) for k in range(1, 12)]
 
 
 def test_the_rows_are_each_network_on_every_state(monkeypatch):
@@ -470,7 +544,9 @@ def test_the_rows_are_each_network_on_every_state(monkeypatch):
     for row, name in zip(document["rows"], layers.NETWORKS, strict=True):
         alone = layers.run_network(rnds, name, episodes=2, episode_steps=20)
         assert row["network"] == name and row["built"] is True  # the figures plot built rows
-        assert row["distance"] == summary(alone["frozen_distance"])
+        assert row["distance"] == summary(alone["frozen_distance"]) | evidence(
+            alone["frozen_distance"], rnds
+        )
         assert row["end_last"] == summary(alone["end"][-1])
         assert row["reached_by_episode"] == alone["reached"].mean(axis=1).tolist()
     distances = [row["distance"]["median"] for row in document["rows"]]

@@ -13,6 +13,9 @@ from asn.core.encoders import ENCODER_FORMS
 FLOAT_TOLERANCE = 1e-9
 SMALL = {"boxes": 12, "tilings": 5, "tiles": 7, "max_step": 30, "speed_limit": 12}
 """The largest size of each option an encoder or actuator reads, small enough to step quickly."""
+MOST_JOINTS = {"box-table": 2}
+"""The most joints an encoder is tested with where its inputs grow with
+them (the box table's are 22 ** joints: 484 at two joints)."""
 
 
 def random_options(rng: random.Random, arithmetic: str = "fixed") -> dict:
@@ -24,6 +27,7 @@ def random_options(rng: random.Random, arithmetic: str = "fixed") -> dict:
         "actuator": rng.choice(ACTUATORS),
         "arithmetic": arithmetic,
     }
+    options["joints"] = min(options["joints"], MOST_JOINTS.get(options["encoder"], 8))
     reads = ENCODER_FORMS[options["encoder"]].reads + ACTUATOR_FORMS[options["actuator"]].reads
     for name in reads:
         options[name] = rng.randint(1, SMALL[name])

@@ -365,6 +365,13 @@ ENCODER_FORMS: dict[str, Encoder] = {
         lambda config, positions: tiles_array(positions, config.tilings, config.tiles),
         lambda config, positions: _float_tiles(positions, config.tilings, config.tiles),
     ),
+    "box-table": Encoder(
+        (),
+        lambda config: _box_table_size(config),
+        lambda config, position: _box_table(config, position),
+        lambda config, positions: _box_table_array(config, positions, np.int16, ON),
+        lambda config, positions: _box_table_array(config, positions, np.float64, 1.0),
+    ),
 }
 """Every encoder by name, block 313's ramps first (the configuration's choices)."""
 
@@ -372,3 +379,54 @@ ENCODER_FORMS: dict[str, Encoder] = {
 def encoder_of(config: Config) -> Encoder:
     """The forms of config's encoder."""
     return ENCODER_FORMS[config.encoder]
+
+
+# -- the box table: one input per conjunctive box of every joint ----------------
+
+TABLE_BOX = 10
+"""The box table's width: joint units per box and joint."""
+TABLE_SIDE = 2 * (RANGE + TABLE_BOX // 2) // TABLE_BOX + 1
+"""Boxes per joint: -100..100 in boxes of TABLE_BOX, one centred on 0, and
+one more past 100 (22)."""
+
+
+def _box_table_size(config: Config) -> int:
+    """Inputs per joint: TABLE_SIDE ** joints boxes, padded to a whole number per joint."""
+    return -(-(TABLE_SIDE**config.joints) // config.joints)
+
+
+def _box_table_index(positions):
+    """The box of each position (joints first), one number for all its joints:
+    per joint b = (p + 100 + TABLE_BOX // 2) // TABLE_BOX, floored, held in
+    0..TABLE_SIDE-1 (so the box of 0 is -5..4, and any p below -95 or from 105
+    up saturates), the first joint's b the most significant digit in base
+    TABLE_SIDE. The obstacle task's tabular control (asn.experiments.layers)
+    reads its state so."""
+    index = 0
+    for p in positions:
+        b = np.floor_divide(p + (RANGE + TABLE_BOX // 2), TABLE_BOX)
+        index = index * TABLE_SIDE + np.clip(b, 0, TABLE_SIDE - 1)
+    return index
+
+
+def _box_table(config: Config, position: Sequence[int]) -> list[int]:
+    """The box table: TABLE_SIDE ** joints inputs, the one of the position's
+    box on, the rest (and the few that pad them to a whole number per joint) 0.
+
+    >>> from asn.core.config import Config
+    >>> config = Config(joints=1, encoder="box-table")
+    >>> [_box_table(config, (p,)).index(100) for p in (-200, -96, -95, -5, 4, 5, 104, 105)]
+    [0, 0, 1, 10, 10, 11, 20, 21]
+    """
+    xs = [0] * (config.joints * config.inputs_per_joint)
+    xs[int(_box_table_index(position))] = ON
+    return xs
+
+
+def _box_table_array(config: Config, positions, kind, on) -> np.ndarray:
+    """The box table of positions (joints, ...) as `kind` (inputs, ...), `on` for the box."""
+    p = np.asarray(positions)
+    index = _box_table_index(p if p.dtype.kind == "f" else p.astype(np.int64)).astype(np.int64)
+    out = np.zeros((config.joints * config.inputs_per_joint,) + p.shape[1:], kind)
+    np.put_along_axis(out, index[None], kind(on), axis=0)
+    return out
