@@ -583,7 +583,8 @@ def test_the_fast_control_is_its_reference(
     fast = layers.run_control(rnds, episodes, episode_steps)
     reference = layers.run_control(rnds, episodes, episode_steps, reference=True)
     assert _same(fast, reference)
-    assert fast["steps"].any() == (obstacle is not None and obstacle[0] == (7, 9))
+    # something to count where it gets round the small wall, or starts in the region
+    assert fast["steps"].any() == (obstacle is not None)
 
 
 def test_the_fast_control_reads_the_same_boxes():
