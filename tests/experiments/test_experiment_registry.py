@@ -23,7 +23,7 @@ TINY = {
     "critic": {"count": 1},
     "actuator": {"count": 1},
     "arithmetic": {"count": 1},
-    "layers": {"count": 1, "episodes": 1, "episode_steps": 20},
+    "layers": {"count": 1, "episodes": 1, "episode_steps": 20, "control_episodes": 2},
     "pole": {"runs": 1, "trials": 2, "cap": 50},
     "gantry": {"count": 1, "settle": 0.1, "learn_steps": "10,20", "frozen_steps": 8},
 }
