@@ -16,18 +16,20 @@ SMALL = {"boxes": 12, "tilings": 5, "tiles": 7, "max_step": 30, "speed_limit": 1
 MOST_JOINTS = {"box-table": 2}
 """The most joints an encoder is tested with where its inputs grow with
 them (the box table's are 22 ** joints: 484 at two joints)."""
+RANDOM_ENCODERS = tuple(e for e in ENCODERS if e not in MOST_JOINTS)
+"""The encoders random configurations of up to 8 joints draw from; the
+others are run by the registry's table (tests/batch/test_encoder_actuator_tables.py)."""
 
 
 def random_options(rng: random.Random, arithmetic: str = "fixed") -> dict:
     """One configuration of every option, sizes small enough to step quickly."""
     options = {
         "joints": rng.randint(1, 8),
-        "encoder": rng.choice(ENCODERS),
+        "encoder": rng.choice(RANDOM_ENCODERS),
         "goal_inputs": rng.random() < 0.5,
         "actuator": rng.choice(ACTUATORS),
         "arithmetic": arithmetic,
     }
-    options["joints"] = min(options["joints"], MOST_JOINTS.get(options["encoder"], 8))
     reads = ENCODER_FORMS[options["encoder"]].reads + ACTUATOR_FORMS[options["actuator"]].reads
     for name in reads:
         options[name] = rng.randint(1, SMALL[name])
