@@ -206,3 +206,58 @@ def test_the_control_and_its_rows_are_left_out_together(monkeypatch):
 
 def test_the_quick_reports_control_is_small():
     assert layers.EXPERIMENT.quick["control_episodes"] == layers.QUICK_CONTROL_EPISODES == 40
+
+
+# -- the table's pieces --------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "low, high, text",
+    [
+        (0.0, 0.034, "[0,3]"),
+        (0.158, 1.0, "[16,100]"),
+        (0.005, 0.995, "[0,100]"),
+        (0.5, 0.5, "[50,50]"),
+    ],
+)
+def test_a_shares_interval_is_in_whole_percent(low, high, text):
+    assert layers.percents(low, high) == text
+
+
+@pytest.mark.parametrize(
+    "d, text",
+    [(26.25, "26.2"), (999.94, "999.9"), (999.96, "1000.0"), (1000.0, "1000"), (1234.5, "1234")],
+)
+def test_a_distance_has_one_decimal_below_1000(d, text):
+    assert layers.distance_text(d) == text
+
+
+def test_the_counts_wrap_at_80_columns():
+    items = [f"item {k:02d} " + "x" * 20 for k in range(8)]
+    lines = layers._wrapped_list(items)
+    assert " ".join(lines).replace("; ", ";").replace(" ", "") == (
+        ";".join(items).replace(" ", "") + "."
+    )
+    assert all(len(line) <= 80 for line in lines) and len(lines) == 4  # two items a line
+    assert [line[-1] for line in lines] == [";", ";", ";", "."]
+    assert layers._wrapped_list(["a" * 38, "b" * 39]) == ["a" * 38 + "; " + "b" * 39 + "."]
+    assert layers._wrapped_list(["a" * 38, "b" * 40]) == ["a" * 38 + ";", "b" * 40 + "."]
+    assert layers._wrapped_list(["one"]) == ["one."]
+    assert layers._wrapped_list(["a" * 90, "b"]) == ["a" * 90 + ";", "b."]
+
+
+def test_the_rows_beside_the_control_per_arithmetic():
+    assert layers._beside(("fixed", "float"), 20, 2000) == [
+        ("Q's budget, one layer", "fixed", 2000),
+        ("Q's budget, H=8, ACE", "fixed", 2000),
+        ("Q's table, one layer", "fixed", 20),
+        ("Q's table, one layer, ACE", "fixed", 20),
+        ("Q's budget, one layer", "float", 2000),
+        ("Q's budget, H=8, ACE", "float", 2000),
+    ]
+    assert layers._beside(("float",), 3, 7) == [
+        ("Q's budget, one layer", "float", 7),
+        ("Q's budget, H=8, ACE", "float", 7),
+    ]
+    task = layers._task("Q's table, one layer", "fixed", 3, 10, np.array([1, 2]))
+    assert task.steps == 3 * 10 + 4 * layers.FROZEN_STEPS and task.rnds.tolist() == [1, 2]
