@@ -261,3 +261,10 @@ def test_the_rows_beside_the_control_per_arithmetic():
     ]
     task = layers._task("Q's table, one layer", "fixed", 3, 10, np.array([1, 2]))
     assert task.steps == 3 * 10 + 4 * layers.FROZEN_STEPS and task.rnds.tolist() == [1, 2]
+
+
+def test_the_header_is_80_columns_and_every_name_fits():
+    assert len(layers._header(False)) == 80
+    names = [*layers.NETWORKS, *layers.CONTROL_ROWS, layers.CONTROL, "perfect controller (bound)"]
+    assert max(map(len, names)) == layers.NAME == 28
+    assert layers._header(False).index(" n") == layers.NAME + 3  # n right-aligned in 5

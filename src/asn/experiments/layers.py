@@ -858,7 +858,7 @@ def _legend(document: dict) -> list[str]:
         f"frozen: of the noise-free runs ({document['frozen_steps']} steps at C 0 STD 0 from "
         "each start); d: their",
         "median distance left; CI: Clopper-Pearson at n_eff, the states' effective",
-        "number along RND's cycle (of the last episode's share here).",
+        "number along RND's cycle (n_eff: the last episode's share's; --wide: d's).",
         f"1982 rows: R = POLD - P; detour: +{GOAL_PAYOFF} within {detour['goal_radius']} of "
         f"the goal, -{detour['step_cost']} a step,",
         f"ACE gamma {detour['gamma'] / 100:g}. Bound: the fewest steps round the wall into "
