@@ -43,6 +43,7 @@ def test_one_input_is_on_the_controls_box(position, box):
     xs = FORM.scalar(config, position)
     want = (box[0] * 22 + box[1]) * 22 + box[2]
     assert on(xs) == [want] and xs[want] == 100
+    assert on(FORM.scalar(Config(joints=1, encoder="box-table"), position)) == [want]  # any joints
     assert want == layers.q_box(position)
     assert len(xs) == config.inputs == 3 * 3550 and 22**3 == 10648  # two pad inputs, always 0
 

@@ -76,7 +76,7 @@ def test_is_1982(options, is_1982):
         ({"joints": 2.0}, "joints must be an integer in 1..8, not 2.0"),
         ({"joints": "3"}, "joints must be an integer in 1..8, not '3'"),
         ({"joints": True}, "joints must be an integer in 1..8, not True"),
-        ({"encoder": "box"}, "encoder must be one of 'ramps', 'boxes', 'tiles', not 'box'"),
+        ({"encoder": "box"}, "encoder must be one of 'ramps', 'boxes', 'tiles', 'box-table', not 'box'"),
         (
             {"actuator": "torque"},
             "actuator must be one of 'increment', 'variable', "
@@ -219,7 +219,7 @@ def test_a_missing_key_takes_its_1982_default():
         ),
         ({"joints": "3"}, "joints must be an integer in 1..8, not '3'"),
         ({"goal_inputs": "true"}, "goal_inputs must be True or False, not 'true'"),
-        ({"encoder": None}, "encoder must be one of 'ramps', 'boxes', 'tiles', not None"),
+        ({"encoder": None}, "encoder must be one of 'ramps', 'boxes', 'tiles', 'box-table', not None"),
         ([("joints", 3)], "a configuration must be a mapping, not list"),
     ],
 )

@@ -214,7 +214,7 @@ def test_float_learning_is_not_wrapped():
 REFUSALS = [
     (dict(joints=0), "joints must be an integer in 1..8, not 0"),
     (dict(joints=9), "joints must be an integer in 1..8, not 9"),
-    (dict(encoder="cmac"), "encoder must be one of 'ramps', 'boxes', 'tiles', not 'cmac'"),
+    (dict(encoder="cmac"), "encoder must be one of 'ramps', 'boxes', 'tiles', 'box-table', not 'cmac'"),
     (dict(actuator="torque"), "actuator must be one of 'increment', 'variable'"),
     (dict(arithmetic="double"), "arithmetic must be one of 'fixed', 'float'"),
     (dict(tiles=201), "tiles must be an integer in 1..200, not 201"),

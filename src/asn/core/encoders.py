@@ -392,7 +392,13 @@ one more past 100 (22)."""
 
 def _box_table_size(config: Config) -> int:
     """Inputs per joint: TABLE_SIDE ** joints boxes, padded to a whole number per joint."""
-    return -(-(TABLE_SIDE**config.joints) // config.joints)
+    return _box_table_rows(config.joints) // config.joints
+
+
+def _box_table_rows(joints: int) -> int:
+    """The box table's inputs for a position of `joints` joints (the encoders
+    take any number: :func:`position_inputs`)."""
+    return joints * -(-(TABLE_SIDE**joints) // joints)
 
 
 def _box_table_index(positions):
@@ -418,7 +424,7 @@ def _box_table(config: Config, position: Sequence[int]) -> list[int]:
     >>> [_box_table(config, (p,)).index(100) for p in (-200, -96, -95, -5, 4, 5, 104, 105)]
     [0, 0, 1, 10, 10, 11, 20, 21]
     """
-    xs = [0] * (config.joints * config.inputs_per_joint)
+    xs = [0] * _box_table_rows(len(position))
     xs[int(_box_table_index(position))] = ON
     return xs
 
@@ -427,6 +433,6 @@ def _box_table_array(config: Config, positions, kind, on) -> np.ndarray:
     """The box table of positions (joints, ...) as `kind` (inputs, ...), `on` for the box."""
     p = np.asarray(positions)
     index = _box_table_index(p if p.dtype.kind == "f" else p.astype(np.int64)).astype(np.int64)
-    out = np.zeros((config.joints * config.inputs_per_joint,) + p.shape[1:], kind)
+    out = np.zeros((_box_table_rows(p.shape[0]),) + p.shape[1:], kind)
     np.put_along_axis(out, index[None], kind(on), axis=0)
     return out
