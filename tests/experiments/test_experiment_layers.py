@@ -622,3 +622,20 @@ def test_the_controls_episodes_are_its_own(monkeypatch):
         layers.run(1, control_episodes=0)
     assert layers.EXPERIMENT.quick["control_episodes"] == layers.QUICK_CONTROL_EPISODES
     assert layers.QUICK_CONTROL_EPISODES < layers.CONTROL_EPISODES
+
+
+@pytest.mark.parametrize(
+    "start, got, first, end, near",
+    [
+        (0, [True, False], [1, 0], [7.0, 9.0], [True, False]),  # d = 5 on the ball's edge
+        (1, [False, True], [0, 2], [9.0, 9.0], [False, True]),
+        (2, [True, True], [1, 3], [9.0, math.sqrt(75)], [False, False]),  # the cube's corners
+        (3, [False, True], [0, 1], [math.sqrt(86), 0.0], [False, True]),
+    ],
+)
+def test_an_episode_counts_the_region_its_first_step_and_the_ball(start, got, first, end, near):
+    b = ScriptedBatch(SCRIPT, POSITIONS)
+    b.start = start
+    reached, steps, last, close = layers._episode(b, 3)
+    assert (reached.tolist(), steps.tolist(), close.tolist()) == (got, first, near)
+    assert last.tolist() == pytest.approx(end)
