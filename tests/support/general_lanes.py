@@ -13,13 +13,19 @@ from asn.core.encoders import ENCODER_FORMS
 FLOAT_TOLERANCE = 1e-9
 SMALL = {"boxes": 12, "tilings": 5, "tiles": 7, "max_step": 30, "speed_limit": 12}
 """The largest size of each option an encoder or actuator reads, small enough to step quickly."""
+MOST_JOINTS = {"box-table": 2}
+"""The most joints an encoder is tested with where its inputs grow with
+them (the box table's are 22 ** joints: 484 at two joints)."""
+RANDOM_ENCODERS = tuple(e for e in ENCODERS if e not in MOST_JOINTS)
+"""The encoders random configurations of up to 8 joints draw from; the
+others are run by the registry's table (tests/batch/test_encoder_actuator_tables.py)."""
 
 
 def random_options(rng: random.Random, arithmetic: str = "fixed") -> dict:
     """One configuration of every option, sizes small enough to step quickly."""
     options = {
         "joints": rng.randint(1, 8),
-        "encoder": rng.choice(ENCODERS),
+        "encoder": rng.choice(RANDOM_ENCODERS),
         "goal_inputs": rng.random() < 0.5,
         "actuator": rng.choice(ACTUATORS),
         "arithmetic": arithmetic,
