@@ -138,7 +138,7 @@ OPTIONS (n WORD ! changes one, zeroing the network; 1982 defaults):
   CRITIC-TRACE   80    0..99: the critic's input trace decay, hundredths
   HIDDEN         0     0..32: hidden ASN elements under the output cells
   STEP-COST      0     0..100: -R of an AT-GOAL step neither at the goal nor out
-  ENCODER        RAMPS              one of RAMPS BOXES TILES
+  ENCODER        RAMPS              one of RAMPS BOXES TILES BOX-TABLE
   ACTUATOR       INCREMENT          one of INCREMENT VARIABLE-INCREMENT VELOCITY
                                     ACCELERATION
   ARITHMETIC     FIXED              one of FIXED FLOAT

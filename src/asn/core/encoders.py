@@ -464,7 +464,7 @@ def _box_table_size(config: Config) -> int:
 def _box_table_rows(joints: int) -> int:
     """The box table's inputs for a position of `joints` joints (the encoders
     take any number: :func:`position_inputs`)."""
-    return joints * -(-(TABLE_SIDE**joints) // joints)
+    return joints * ((TABLE_SIDE**joints + joints - 1) // joints)
 
 
 def _box_table_index(positions):
