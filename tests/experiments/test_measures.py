@@ -1,8 +1,11 @@
 """Intervals, paired tests and the perfect controller's bound, on hand-made arrays."""
 
+import math
+
 import numpy as np
 import pytest
 
+from asn.experiments import measures
 from asn.experiments.measures import (
     bootstrap_interval,
     paired_sign_test,
@@ -270,3 +273,10 @@ def test_an_interval_is_two_thousand_resamples_unless_told():
         assert bootstrap_interval(data, np.mean) != bootstrap_interval(
             data, np.mean, resamples=other
         )
+
+
+@pytest.mark.parametrize(
+    "n, k", [(1, 0), (1, 1), (2, 1), (7, 3), (40, 13), (1001, 500), (4096, 2047)]
+)
+def test_the_binomial_tail_is_the_sum_of_the_binomial_coefficients(n, k):
+    assert measures._binomial_tail(n, k) == sum(math.comb(n, i) for i in range(k + 1))

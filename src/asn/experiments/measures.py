@@ -179,9 +179,23 @@ def paired_sign_test(first, second) -> float:
     n = above + below
     if n == 0:
         return 1.0
-    k = min(above, below)
-    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2**n
+    tail = _binomial_tail(n, min(above, below)) / 2**n
     return min(1.0, 2.0 * tail)
+
+
+def _binomial_tail(n: int, k: int) -> int:
+    """C(n, 0) + C(n, 1) + ... + C(n, k), exactly: each term from the one before
+    (C(n, i + 1) = C(n, i) (n - i) / (i + 1), a whole number), so a tail of
+    16,384 states takes milliseconds where a comb per term takes seconds.
+
+    >>> [_binomial_tail(5, k) for k in range(6)]
+    [1, 6, 16, 26, 31, 32]
+    """
+    term = total = 1
+    for i in range(k):
+        term = term * (n - i) // (i + 1)
+        total += term
+    return total
 
 
 def separated(first: Sequence[float], second: Sequence[float]) -> bool:
