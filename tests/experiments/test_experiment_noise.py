@@ -102,3 +102,20 @@ def test_in_arithmetics_gives_the_float_ones_the_noise():
         Config(),
         Config(arithmetic="float"),
     ]
+
+
+def test_the_actuator_experiment_takes_it_and_says_so_under_its_table(monkeypatch, capsys):
+    from asn.experiments import actuator
+
+    monkeypatch.setattr(actuator, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
+    monkeypatch.setattr(actuator, "CURVE_EVERY", 10)
+    argv = ["actuator", "--rnds", "45974,1,2", "--arithmetic", "both"]
+    listing = _json(argv, capsys)
+    streams = _json([*argv, "--noise", "independent"], capsys)
+    assert (listing["noise"], streams["noise"]) == ("lcg", "independent")
+    pairs = [(a, b) for a, b in zip(listing["rows"], streams["rows"], strict=True)]
+    assert all(a == b for a, b in pairs if a["arithmetic"] == "fixed")
+    assert any(a != b for a, b in pairs if a["arithmetic"] == "float")
+    said = "float's noise: a stream per run (--noise independent)"
+    assert said in actuator.format_table(streams)
+    assert said not in actuator.format_table(listing)

@@ -80,12 +80,14 @@ REFERENCE = "increment"
 """The mode every other is compared with, state by state: block 313's ACT."""
 
 
-def run(count=None, *, arithmetic: str = ARITHMETIC, **job) -> dict:
+def run(count=None, *, arithmetic: str = ARITHMETIC, noise: str = "lcg", **job) -> dict:
     """The experiment over `count` states (all 65,536 if None; or a list of
-    states) in each arithmetic of `arithmetic`; `job` is
-    :func:`asn.experiments.common.sessions`' executor, workers, chunk, progress."""
+    states) in each arithmetic of `arithmetic`, the float runs drawing `noise`
+    (:mod:`asn.cells.noise`); `job` is :func:`asn.experiments.common.sessions`'
+    executor, workers, chunk, progress."""
     rnds = states(count)
-    pairs = in_arithmetics([Config(actuator=mode) for mode in ACTUATORS], arithmetic)
+    modes = [Config(actuator=mode) for mode in ACTUATORS]
+    pairs = in_arithmetics(modes, arithmetic, noise)
     results = sessions([c for _, c in pairs], rnds, session=SESSION, curve_every=CURVE_EVERY, **job)
     both = len(arithmetics(arithmetic)) > 1
     rows = [
@@ -99,6 +101,7 @@ def run(count=None, *, arithmetic: str = ARITHMETIC, **job) -> dict:
         "states": int(len(rnds)),
         "session": SESSION.as_dict(),
         "arithmetic": arithmetic,
+        "noise": noise,
         "rows": rows,
         "differences": _differences(results) if both else {},
         "against_increment": _against_increment(pairs, results),
@@ -169,7 +172,15 @@ def format_table(document: dict, wide: bool = False) -> str:
         + control_line(document.get("control", {}))
         + against_lines(document.get("against_increment", []))
         + differences_line(document.get("differences", {}))
+        + noise_line(document)
     )
+
+
+def noise_line(document: dict) -> str:
+    """A line saying the float runs drew streams of their own, where they did."""
+    if document.get("noise") != "independent":
+        return ""
+    return "float's noise: a stream per run (--noise independent); fixed's the listing's RND\n"
 
 
 def against_lines(against: list[dict]) -> str:
