@@ -475,11 +475,34 @@ def frozen_figure(document: dict, key: str, title: str):
         handles = [Patch(color=BAR_COLOURS[k], alpha=0.7, label=ARITHMETIC_NAMES[k]) for k in shown]
         ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small")
     c_said = "" if any("c" in row for row in rows) else "; C 100, the listing's, in every row"
+    axis = ""
+    if wide_span([m + h for m, h in zip(median, high, strict=True)]):
+        ax.set_xscale("symlog", linthresh=1.0)
+        axis = "; log axis past 1"
     ax.set(
-        xlabel=f"final distance, frozen (median; bars: quartiles){c_said}",
+        xlabel=f"final distance, frozen (median; bars: quartiles){c_said}{axis}",
         title=f"{title}, {document['states']:,} RND states",
     )
     return fig
+
+
+SPAN = 30.0
+"""A bar chart whose longest bar is SPAN times its shortest nonzero one or more
+gets a log axis (symmetric, linear up to 1), so the short bars stay readable
+beside a wrapped fixed-point figure."""
+
+
+def wide_span(lengths) -> bool:
+    """Whether bars of `lengths` span SPAN times or more (the shortest counted as
+    1 at least, so bars of 0 or under 1 do not make a span).
+
+    >>> wide_span([1.6, 3.0, 491.0]), wide_span([1.6, 3.0, 7.0]), wide_span([0.0, 0.0])
+    (True, False, False)
+    >>> wide_span([1.0, 30.0]), wide_span([1.0, 29.9]), wide_span([2.0, 59.0]), wide_span([])
+    (True, False, False, False)
+    """
+    lengths = list(lengths)
+    return bool(lengths) and max(lengths) >= SPAN * max(min(lengths), 1.0)
 
 
 BAR_COLOURS = {"fixed": "C0", "float": "C1"}

@@ -45,9 +45,7 @@ def test_the_trace_is_the_session(trace):
 def no_stepping(monkeypatch):
     """Batch.steps without the steps: the counts each chunk is told, in a list."""
     told = []
-    monkeypatch.setattr(
-        Lane1982, "run", lambda lane, total, every, out, lo, hi: told.append(total)
-    )
+    monkeypatch.setattr(Lane1982, "run", lambda lane, total, every, out, lo, hi: told.append(total))
     return told
 
 
@@ -140,3 +138,33 @@ def test_help(capsys):
         plot_main(["--help"])
     assert exit_info.value.code == 0
     assert "trajectory" in capsys.readouterr().out
+
+
+def _frozen_document(medians):
+    rows = [
+        {"actuator": f"mode {i}", "arithmetic": "fixed", "frozen_distance": _spread(m)}
+        for i, m in enumerate(medians)
+    ]
+    return {"states": 4, "rows": rows}
+
+
+def _spread(median):
+    return {"median": median, "q25": median * 0.9, "q75": median * 1.1}
+
+
+@pytest.mark.parametrize(
+    "medians, scale",
+    [
+        ((1.6, 3.0, 491.0), "symlog"),  # the wrapped fixed-point acceleration beside the rest
+        ((1.6, 3.0, 7.0), "linear"),
+        ((0.0, 0.0, 0.0), "linear"),
+        ((0.5, 27.0), "linear"),  # under 30 times the unit below which the axis is linear
+        ((0.5, 30.0), "symlog"),
+    ],
+)
+def test_frozen_bars_spanning_thirty_times_get_a_log_axis(matplotlib, medians, scale):
+    from asn.plots import frozen_figure
+
+    ax = frozen_figure(_frozen_document(medians), "actuator", "actuator modes").axes[0]
+    assert ax.get_xscale() == scale
+    assert ("log axis past 1" in ax.get_xlabel()) == (scale == "symlog")
