@@ -3,7 +3,8 @@
 Besides the options every experiment takes: `--episodes`, `--episode-steps`,
 `--arithmetic fixed|float|both` (default both), `--wide`,
 `--control-episodes` (the Q-learning control's own) and `--no-control`
-(leave out the control, which runs in Python).
+(leave out the control and the rows beside it: the ASN at its budget and on
+its box table, which run on its states).
 """
 
 from __future__ import annotations
@@ -51,7 +52,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_false",
         help=(
             f"leave out the Q-learning control ({layers.CONTROL_EPISODES:,} episodes "
-            f"on the first {layers.CONTROL_RUNS} states, in Python: seconds)"
+            f"on the first {layers.CONTROL_RUNS} states, in Python) and the rows beside it"
         ),
     )
 
