@@ -119,3 +119,21 @@ def test_the_actuator_experiment_takes_it_and_says_so_under_its_table(monkeypatc
     said = "float's noise: a stream per run (--noise independent)"
     assert said in actuator.format_table(streams)
     assert said not in actuator.format_table(listing)
+
+
+def test_the_critic_experiment_takes_it_and_says_so_under_its_table(monkeypatch, capsys):
+    from asn.experiments import critic
+
+    monkeypatch.setattr(critic, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
+    monkeypatch.setattr(critic, "CURVE_EVERY", 10)
+    argv = ["critic", "--rnds", "45974,1,2", "--arithmetic", "both"]
+    listing = _json(argv, capsys)
+    streams = _json([*argv, "--noise", "independent"], capsys)
+    assert (listing["noise"], streams["noise"]) == ("lcg", "independent")
+    pairs = list(zip(listing["rows"], streams["rows"], strict=True))
+    assert all(a == b for a, b in pairs if a["arithmetic"] == "fixed")
+    assert any(a != b for a, b in pairs if a["arithmetic"] == "float")
+    said = "float's noise: a stream per run (--noise independent)"
+    table = critic.format_table(streams)
+    assert said in table and table.endswith("\n") and f"\n{said}" in table
+    assert said not in critic.format_table(listing)

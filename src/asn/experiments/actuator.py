@@ -33,6 +33,7 @@ from asn.experiments.common import (
     effect_text,
     figure_table,
     in_arithmetics,
+    noise_line,
     session_summary,
     sessions,
     states,
@@ -174,13 +175,6 @@ def format_table(document: dict, wide: bool = False) -> str:
         + differences_line(document.get("differences", {}))
         + noise_line(document)
     )
-
-
-def noise_line(document: dict) -> str:
-    """A line saying the float runs drew streams of their own, where they did."""
-    if document.get("noise") != "independent":
-        return ""
-    return "float's noise: a stream per run (--noise independent); fixed's the listing's RND\n"
 
 
 def against_lines(against: list[dict]) -> str:

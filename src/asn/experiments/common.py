@@ -62,6 +62,7 @@ __all__ = [
     "in_arithmetics",
     "NOISES",
     "with_noise",
+    "noise_line",
     "session_bound",
     "interval",
 ]
@@ -112,6 +113,13 @@ def with_noise(config: Config, noise: str) -> Config:
     if noise not in NOISES:
         raise ValueError(f"noise must be {' or '.join(NOISES)}, not {noise!r}")
     return config.replace(noise=noise) if config.arithmetic == "float" else config
+
+
+def noise_line(document: dict) -> str:
+    """A line saying the float runs drew streams of their own, where they did."""
+    if document.get("noise") != "independent":
+        return ""
+    return "float's noise: a stream per run (--noise independent); fixed's the listing's RND\n"
 
 
 def options_of(config: Config) -> dict[str, Any]:

@@ -61,9 +61,11 @@ from asn.experiments.common import (
     effective_text,
     figure_table,
     interval,
+    noise_line,
     session_summary,
     sessions,
     states,
+    with_noise,
 )
 from asn.experiments.measures import paired_difference, paired_sign_test, perfect_bound
 
@@ -138,9 +140,17 @@ def arithmetics(arithmetic: str) -> tuple[str, ...]:
     return (arithmetic,)
 
 
-def run(count: int | None = None, *, arithmetic: str = "both", sweep: bool = False, **job) -> dict:
+def run(
+    count: int | None = None,
+    *,
+    arithmetic: str = "both",
+    sweep: bool = False,
+    noise: str = "lcg",
+    **job,
+) -> dict:
     """The experiment over `count` states (all 65,536 if None) in each
-    arithmetic, with the resolution sweep if `sweep`; `job` is
+    arithmetic, with the resolution sweep if `sweep`, the float runs drawing
+    `noise` (:mod:`asn.cells.noise`); `job` is
     :func:`asn.experiments.common.sessions`' executor, workers, chunk, progress."""
     rnds = states(count)
     kinds = arithmetics(arithmetic)
@@ -148,7 +158,8 @@ def run(count: int | None = None, *, arithmetic: str = "both", sweep: bool = Fal
     swept = [(name, kind) for kind in kinds for name in SWEEP_CONDITIONS] if sweep else []
     extra = [pair for pair in swept if pair[0] not in CONDITIONS]
     every = {**CONDITIONS, **SWEEP_CONDITIONS}
-    configs = [every[name].replace(arithmetic=kind) for name, kind in names + extra]
+    chosen = names + extra
+    configs = [with_noise(every[name].replace(arithmetic=kind), noise) for name, kind in chosen]
     results = sessions(configs, rnds, session=SESSION, curve_every=CURVE_EVERY, **job)
     by_name = dict(zip(names + extra, results, strict=True))
     rows = [_row(name, kind, by_name) for name, kind in names]
@@ -156,6 +167,7 @@ def run(count: int | None = None, *, arithmetic: str = "both", sweep: bool = Fal
         "experiment": "critic",
         "states": int(len(rnds)),
         "arithmetic": list(kinds),
+        "noise": noise,
         "session": SESSION.as_dict(),
         "every": EVERY,
         "goal_radius": RADIUS,
@@ -227,7 +239,7 @@ def format_table(document: dict, wide: bool = False) -> str:
             )
         parts.append(_interval_table(document, rows, f"{title}, {kind}"))
     parts += _sweep_tables(document)
-    return "\n".join(parts) + _legend(document)
+    return "\n".join(parts) + _legend(document) + noise_line(document)
 
 
 def _sweep_tables(document: dict) -> list[str]:
