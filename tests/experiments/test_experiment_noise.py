@@ -137,3 +137,39 @@ def test_the_critic_experiment_takes_it_and_says_so_under_its_table(monkeypatch,
     table = critic.format_table(streams)
     assert said in table and table.endswith("\n") and f"\n{said}" in table
     assert said not in critic.format_table(listing)
+
+
+def test_the_goal_experiment_takes_it_for_its_networks_and_its_rewarded_share():
+    from asn.experiments import goal
+
+    sizes = dict(train_steps=20, every=10, tests=1, test_steps=goal.TAIL, workers=1)
+    listing = goal.run([45974, 1, 2], arithmetic="both", **sizes)
+    streams = goal.run([45974, 1, 2], arithmetic="both", noise="independent", **sizes)
+    assert (listing["noise"], streams["noise"]) == ("lcg", "independent")
+    pairs = list(zip(listing["rows"], streams["rows"], strict=True))
+    assert all(a == b for a, b in pairs if a["arithmetic"] == "fixed")
+    assert any(a != b for a, b in pairs if a["arithmetic"] == "float")
+    shares = [{r["arithmetic"]: r for r in d["goal_only"]["rows"]} for d in (listing, streams)]
+    assert shares[0]["fixed"] == shares[1]["fixed"]
+    assert shares[0]["float"] != shares[1]["float"]
+    said = "float's noise: a stream per run (--noise independent)"
+    assert said in goal.format_table(streams) and said not in goal.format_table(listing)
+
+
+def test_the_rewarded_share_draws_the_noise_it_is_given():
+    from asn.experiments import rewarded
+
+    session = Session(learn_steps=(300,), frozen_steps=8)
+    states = [45974, 1, 2, 3, 4, 5, 6, 7]
+    runs = [
+        rewarded.run_rewarded(states, "float", session, noise=n) for n in ("lcg", "independent")
+    ]
+    again = rewarded.run_rewarded(states, "float", session, noise="independent")
+    assert runs[1]["rewarded"].tolist() == again["rewarded"].tolist()
+    assert runs[0]["first"].tolist() != runs[1]["first"].tolist()
+    assert (
+        rewarded.run_rewarded(states, "float", session)["first"].tolist()
+        == runs[0]["first"].tolist()
+    )
+    with pytest.raises(ValueError, match="noise"):
+        rewarded.run_rewarded(states, "float", session, noise="white")

@@ -75,11 +75,13 @@ from asn.experiments.common import (
     make_batch,
     merge,
     move_goal,
+    noise_line,
     outcomes,
     p_text,
     run_tasks,
     states,
     summary,
+    with_noise,
     wrapped,
 )
 from asn.experiments.measures import (
@@ -143,15 +145,16 @@ def run_networks(
     arithmetic: str = "fixed",
     test_steps: int = TEST_STEPS,
     goal_range: int = GOAL_RANGE,
+    noise: str = "lcg",
 ) -> dict:
     """Train one kind of network (one of :data:`NETWORKS`) in `arithmetic`
-    and test it.
+    (float drawing `noise`, :mod:`asn.cells.noise`) and test it.
 
     Returns "rnd" (M,), and for the tests "distance", "start_distance",
     "bound" and "period" (tests, M).
     """
     rnds = np.asarray(rnds, dtype=np.int64).reshape(-1)
-    b = make_batch(rnds, network_config(network).replace(arithmetic=arithmetic))
+    b = make_batch(rnds, with_noise(network_config(network).replace(arithmetic=arithmetic), noise))
     if network == "1982, one goal":
         learn(b, train_steps)
     else:
@@ -199,6 +202,7 @@ def run(
     test_steps: int = TEST_STEPS,
     goal_range: int = GOAL_RANGE,
     arithmetic: str = ARITHMETIC,
+    noise: str = "lcg",
     chunk: int | None = None,
     executor=None,
     workers: int | None = None,
@@ -224,6 +228,7 @@ def run(
                 ("arithmetic", a),
                 ("test_steps", test_steps),
                 ("goal_range", goal_range),
+                ("noise", noise),
             ),
             piece,
             train_steps + tests * test_steps,
@@ -232,7 +237,7 @@ def run(
         for piece in pieces
     ]
     kinds = arithmetics(arithmetic)
-    tasks += rewarded.rewarded_tasks(pieces, kinds)
+    tasks += rewarded.rewarded_tasks(pieces, kinds, noise=noise)
     found = run_tasks(tasks, executor, workers, progress)
     results, rewarded_results = found[: len(cases) * len(pieces)], found[len(cases) * len(pieces) :]
     n = len(pieces)
@@ -247,6 +252,7 @@ def run(
         "test_steps": test_steps,
         "goal_range": goal_range,
         "arithmetic": arithmetic,
+        "noise": noise,
         "start_distance": summary(first["start_distance"]),
         "bound": {
             **summary(first["bound"]),
@@ -343,7 +349,8 @@ def format_table(document: dict, wide: bool = False) -> str:
         lines.append(_header(wide))
         lines += [_line(row, wide) for row in rows]
     text = "\n".join(lines) + "\n" + _share_lines(document["rows"])
-    return text + _compared_lines(document.get("compared", [])) + _goal_only_lines(document)
+    compared = _compared_lines(document.get("compared", []))
+    return text + compared + _goal_only_lines(document) + noise_line(document)
 
 
 def _share_lines(rows: list[dict]) -> str:

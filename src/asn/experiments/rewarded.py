@@ -31,6 +31,7 @@ from asn.experiments.common import (
     merge,
     run_tasks,
     states,
+    with_noise,
 )
 from asn.experiments.measures import share_evidence
 
@@ -95,13 +96,15 @@ def run_rewarded(
     arithmetic: str = "fixed",
     session: Session = APPENDIX_A,
     radius: int = RADIUS,
+    noise: str = "lcg",
 ) -> dict:
-    """The goal-only learning phase of `session` from each state: "rnd"
+    """The goal-only learning phase of `session` from each state (float
+    drawing `noise`, :mod:`asn.cells.noise`): "rnd"
     (M,), "rewarded" (M,), the learning steps that ended in the region of
     goal 0 0 0, and "first" (M,), the first of them (counted from 1; 0
     where none)."""
     rnds = np.asarray(rnds, dtype=np.int64).reshape(-1)
-    config = GOAL_ONLY.replace(goal_radius=radius, arithmetic=arithmetic)
+    config = with_noise(GOAL_ONLY.replace(goal_radius=radius, arithmetic=arithmetic), noise)
     b = make_batch(rnds, config, start=session.start, c=session.c, std=session.std, r=session.r)
     counts = np.zeros(len(rnds), dtype=np.int64)
     first = np.zeros(len(rnds), dtype=np.int64)
@@ -150,14 +153,15 @@ def _median(values: np.ndarray) -> float | None:
 
 
 def rewarded_tasks(
-    pieces, kinds, session: Session = APPENDIX_A, radius: int = RADIUS
+    pieces, kinds, session: Session = APPENDIX_A, radius: int = RADIUS, noise: str = "lcg"
 ) -> list[Task]:
     """The measure's tasks: :func:`run_rewarded` on each piece of states
-    in each arithmetic of `kinds` (the arithmetic varying slowest)."""
+    in each arithmetic of `kinds` (the arithmetic varying slowest), float
+    drawing `noise`."""
     return [
         Task(
             run_rewarded,
-            (("arithmetic", a), ("session", session), ("radius", radius)),
+            (("arithmetic", a), ("session", session), ("radius", radius), ("noise", noise)),
             piece,
             session.learn_steps[-1],
         )
