@@ -77,7 +77,10 @@ def test_the_interval_refuses_nothing_to_resample():
         ((1, 2), (3, 4), True),
         ((3, 4), (1, 2), True),
         ((1, 3), (2, 4), False),
-        ((1, 2), (2, 3), False),
+        ((2, 4), (1, 3), False),
+        ((1, 2), (2, 3), False),  # touching is overlapping
+        ((2, 3), (1, 2), False),
+        ((1, 4), (2, 3), False),  # one inside the other
     ],
 )
 def test_separated(first, second, apart):
