@@ -565,8 +565,8 @@ def mann_whitney(first, second) -> float:
 
     >>> round(mann_whitney([1, 2, 3, 4, 5], [6, 7, 8, 9, 10]), 4)
     0.0122
-    >>> mann_whitney([1, 1], [1, 1])
-    1.0
+    >>> mann_whitney([1, 1], [1, 1]), mann_whitney([3], []), mann_whitney([], [])
+    (1.0, 1.0, 1.0)
     """
     a = np.asarray(first, dtype=float).reshape(-1)
     b = np.asarray(second, dtype=float).reshape(-1)
