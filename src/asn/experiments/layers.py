@@ -876,6 +876,11 @@ EXPERIMENT = Experiment(
     run,
     format_table,
     "layers_figures",
-    defaults={"count": COUNT, "episodes": EPISODES, "episode_steps": EPISODE_STEPS},
+    defaults={
+        "count": COUNT,
+        "arithmetic": "fixed",  # the page's; `asn experiment layers` alone runs both
+        "episodes": EPISODES,
+        "episode_steps": EPISODE_STEPS,
+    },
     quick={"count": 8, "episodes": 4, "control_episodes": QUICK_CONTROL_EPISODES},
 )
