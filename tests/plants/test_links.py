@@ -111,3 +111,16 @@ def test_a_reconnect_to_a_plant_with_another_joint_count_is_refused_at_once():
     assert str(caught.value) == f"tcp://127.0.0.1:{port}: plant now has 2 joints, not 3"
     arm.close()
     thread.join(timeout=5)
+
+
+def test_a_socket_closed_under_its_reader_is_a_closed_link_not_an_os_error():
+    from asn.plants.remote.links import SocketLink
+
+    ours, theirs = socket.socketpair()
+    try:
+        link = SocketLink(ours)
+        ours.close()  # as the server's shutdown closes a controller's socket
+        with pytest.raises(LinkClosed, match="connection lost"):
+            link.readline(1.0)
+    finally:
+        theirs.close()

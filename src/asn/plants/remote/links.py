@@ -110,8 +110,8 @@ class SocketLink(Link):
         return cls(sock)
 
     def _recv(self, timeout: float) -> bytes | None:
-        self.sock.settimeout(timeout)
-        try:
+        try:  # a socket closed under the reader fails at settimeout (EBADF)
+            self.sock.settimeout(timeout)
             return self.sock.recv(4096)
         except TimeoutError:
             return None
