@@ -84,7 +84,9 @@ def test_the_sections_carry_each_experiments_command():
     full = command.build_sections(False)
     assert full[0].command == "asn experiment goal --count 4096 --train-steps 10000"
     assert full[3].command == "asn experiment actuator --count 16384"
-    assert full[5].command == "asn experiment layers --count 256 --episodes 20 --episode-steps 500"
+    assert full[5].command == (  # the arithmetic the page runs, where the command alone runs both
+        "asn experiment layers --count 256 --arithmetic fixed --episodes 20 --episode-steps 500"
+    )
     assert full[6].command == "asn experiment pole --runs 10 --trials 100 --cap 500000"
     assert sections[7].command == (
         "asn experiment gantry --count 1 --settle 0.1 --learn-steps 100,200 --frozen-steps 20"
