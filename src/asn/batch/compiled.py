@@ -29,6 +29,7 @@ from types import ModuleType
 
 import numpy as np
 
+from asn.cells import compiled as cells_compiled
 from asn.core.config import Config
 
 __all__ = ["available", "covers", "engine", "isa", "load", "step"]
@@ -82,33 +83,13 @@ def available() -> list[str]:
 
 def isa() -> str | None:
     """``ASN_ISA`` if set, else the widest instruction set; None where numpy runs."""
-    names = available()
-    if not names:
-        return None
-    wanted = os.environ.get("ASN_ISA", "").strip().lower()
-    if not wanted:
-        return names[-1]
-    if wanted not in names:
-        raise ValueError(f"ASN_ISA={wanted} is not available here; choose from {', '.join(names)}")
-    return wanted
+    return cells_compiled.chosen_isa(available())
 
 
 def engine() -> str:
     """What steps a covered general chunk: ``"c/<isa>"`` or ``"numpy"``."""
     name = isa()
     return "numpy" if name is None else "c/" + name
-
-
-def _address(array: np.ndarray, dtype, shape: tuple[int, ...]) -> int:
-    """The data address of a C-contiguous, writeable array of that dtype and shape, checked."""
-    if array.dtype != dtype or array.shape != shape or not array.flags.c_contiguous:
-        raise ValueError(
-            f"expected a contiguous {np.dtype(dtype)} array {shape}, got "
-            f"{array.dtype} {array.shape}"
-        )
-    if not array.flags.writeable:
-        raise ValueError("the step's arrays must be writeable")
-    return int(array.ctypes.data)
 
 
 def _shapes(config: Config, k: int) -> dict[str, tuple[int, ...]]:
@@ -126,8 +107,10 @@ def _lane_addresses(lane, k: int) -> list[int]:
     for name in _ARRAYS:
         array = lane.sgn if name == "y" and not lane.float else getattr(lane, name)
         cells = name in ("goal", "c", "std", "stepsize")
-        found.append(_address(array, np.int16 if cells else kind, shapes.get(name, (k,))))
-    found.append(_address(lane.rnd, np.int64, (k,)))
+        found.append(
+            cells_compiled.address(array, np.int16 if cells else kind, shapes.get(name, (k,)))
+        )
+    found.append(cells_compiled.address(lane.rnd, np.int64, (k,)))
     return found
 
 
@@ -146,7 +129,9 @@ def _records(out: dict | None, every: int, n: int, lo: int, k: int, lane) -> tup
             addresses.append(0)
             continue
         shape = (rows, total, joints) if name == "position" else (rows, total)
-        addresses.append(_address(out[name], np.float64 if name == "distance2" else kind, shape))
+        addresses.append(
+            cells_compiled.address(out[name], np.float64 if name == "distance2" else kind, shape)
+        )
     return total, addresses
 
 

@@ -39,7 +39,9 @@ import numpy as np
 __all__ = [
     "ONE_CELLS",
     "ONE_ROWS",
+    "address",
     "available",
+    "chosen_isa",
     "engine",
     "isa",
     "load",
@@ -83,7 +85,12 @@ def available() -> list[str]:
 def isa() -> str | None:
     """The instruction set the step runs with: ``ASN_ISA`` if set, else the widest; None
     where the numpy lane runs."""
-    names = available()
+    return chosen_isa(available())
+
+
+def chosen_isa(names: list[str]) -> str | None:
+    """Of the instruction sets built and here (narrowest first), ``ASN_ISA``'s if set,
+    else the widest; None where there are none (the numpy lanes run)."""
     if not names:
         return None
     wanted = os.environ.get("ASN_ISA", "").strip().lower()
@@ -100,7 +107,7 @@ def engine() -> str:
     return "numpy" if name is None else "c/" + name
 
 
-def _address(array: np.ndarray, dtype, shape: tuple[int, ...]) -> int:
+def address(array: np.ndarray, dtype, shape: tuple[int, ...]) -> int:
     """The data address of a C-contiguous array of that dtype and shape, checked."""
     if array.dtype != dtype or array.shape != shape or not array.flags.c_contiguous:
         raise ValueError(
@@ -135,7 +142,7 @@ def _records(out: dict | None, every: int, n: int, lo: int, k: int) -> tuple[int
             continue
         shape = (rows, total, 3) if name == "position" else (rows, total)
         dtype = _RECORDED.get(name, np.float64)
-        addresses.append(_address(out[name], dtype, shape))
+        addresses.append(address(out[name], dtype, shape))
     return total, addresses
 
 
@@ -151,8 +158,8 @@ def step(lane, n: int, every: int = 0, out: dict | None = None, lo: int = 0) -> 
     if module is None or name is None:
         raise RuntimeError("the compiled step is not built here (or ASN_ENGINE=numpy)")
     k = lane.rnd.shape[0]
-    addresses = [_address(_rows(lane, f, k), np.int16, (_ROWS.get(f, 1), k)) for f in _CELLS]
-    addresses.append(_address(lane.rnd, np.int64, (k,)))
+    addresses = [address(_rows(lane, f, k), np.int16, (_ROWS.get(f, 1), k)) for f in _CELLS]
+    addresses.append(address(lane.rnd, np.int64, (k,)))
     total, recorded = _records(out, every, n, lo, k)
     module.run(name, k, n, every, lo, total, *addresses, *recorded)
 
