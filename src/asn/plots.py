@@ -397,6 +397,13 @@ def _distance_axes(ax) -> None:
     ax.set_xlabel("learning step")
 
 
+def _label_bottom(ax) -> None:
+    """Give back the step axis's labels :meth:`label_outer` took from a panel
+    with no panel under it (a hidden cell of a partly filled last row)."""
+    ax.xaxis.set_tick_params(which="both", labelbottom=True)
+    ax.set_xlabel("learning step")
+
+
 ARITHMETIC_STYLES = {"fixed": "-", "float": "--"}
 """The line style of each arithmetic where panels or colours name the rest."""
 
@@ -431,8 +438,9 @@ def panels_figure(
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize="xx-small", loc="upper right")
         ax.label_outer()
-    for ax in grid.flat[len(panels) :]:
+    for k, ax in enumerate(grid.flat[len(panels) :], start=len(panels)):
         ax.set_visible(False)
+        _label_bottom(grid.flat[k - columns])  # the lowest panel of its column
     fig.supylabel("distance to the goal (median, quartiles)", fontsize="small")
     fig.suptitle(f"{title}, {document['states']:,} RND states")
     return fig

@@ -40,6 +40,13 @@ def _visible(fig):
     return [ax for ax in fig.axes if ax.get_visible()]
 
 
+def _step_labels_shown(ax):
+    """Whether the step axis draws its tick labels (every major tick's, alike)."""
+    shown = {tick.label1.get_visible() for tick in ax.xaxis.get_major_ticks()}
+    assert len(shown) == 1
+    return shown.pop()
+
+
 GRIDS = [  # panels -> (lines, columns) and the figure's size in inches
     (1, (1, 1), (5.4, 3.4)),
     (3, (1, 3), (11.8, 3.4)),
@@ -89,7 +96,17 @@ def test_only_the_outer_panels_keep_their_labels():
     for ax in fig.axes:
         bottom = ax.get_subplotspec().is_last_row()
         assert ax.get_xlabel() == ("learning step" if bottom else "")
-        assert all(t.get_visible() == bottom for t in ax.get_xticklabels(which="both"))
+        assert _step_labels_shown(ax) == bottom
+
+
+@pytest.mark.parametrize("panels", [5, 6, 7, 9])
+def test_a_panel_with_no_panel_under_it_keeps_its_step_labels(panels):
+    fig = _figure(_document(panels))
+    columns = 4
+    for k, ax in enumerate(fig.axes[:panels]):
+        lowest = k + columns >= panels  # nothing visible below it in its column
+        assert ax.get_xlabel() == ("learning step" if lowest else ""), k
+        assert _step_labels_shown(ax) == lowest, k
 
 
 def test_the_rows_of_a_panel_are_its_own_with_a_colour_per_name_and_a_style_per_arithmetic():
