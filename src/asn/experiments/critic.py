@@ -317,11 +317,17 @@ def _figure(value: float, width: int = 7) -> str:
 
 
 def _interval(pair, width: int = 15) -> str:
-    """An interval in `width` columns: one decimal, or none past 1,000."""
+    """An interval in `width` columns after at least one space: one decimal,
+    or none past 1,000 or where one would leave no space before it.
+
+    >>> [_interval(pair, 14) for pair in ((6.3, 9.7), (166.3, 169.7), (1166.3, 1169.7))]
+    ['    [6.3, 9.7]', '    [166, 170]', '  [1166, 1170]']
+    """
     low, high = pair
-    if high >= 1000:
-        return f"{f'[{low:.0f}, {high:.0f}]':>{width}}"
-    return f"{f'[{low:.1f}, {high:.1f}]':>{width}}"
+    text = f"[{low:.1f}, {high:.1f}]"
+    if high >= 1000 or len(text) >= width:
+        text = f"[{low:.0f}, {high:.0f}]"
+    return f"{text:>{width}}"
 
 
 def _legend(document: dict) -> str:
