@@ -173,3 +173,21 @@ def test_the_rewarded_share_draws_the_noise_it_is_given():
     )
     with pytest.raises(ValueError, match="noise"):
         rewarded.run_rewarded(states, "float", session, noise="white")
+
+
+def test_the_representation_experiment_takes_it_and_says_so_under_its_table(monkeypatch, capsys):
+    from asn.experiments import representation
+
+    monkeypatch.setattr(representation, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
+    monkeypatch.setattr(representation, "CURVE_EVERY", 10)
+    argv = ["representation", "--rnds", "45974,1,2,3", "--arithmetic", "both"]
+    listing = _json(argv, capsys)
+    streams = _json([*argv, "--noise", "independent"], capsys)
+    assert (listing["noise"], streams["noise"]) == ("lcg", "independent")
+    pairs = list(zip(listing["rows"], streams["rows"], strict=True))
+    assert all(a == b for a, b in pairs if a["arithmetic"] == "fixed")
+    assert all(a != b for a, b in pairs if a["arithmetic"] == "float")
+    said = "float's noise: a stream per run (--noise independent)"
+    table = representation.format_table(streams)
+    assert table.endswith("\n") and table.splitlines()[-1].startswith(said)
+    assert said not in representation.format_table(listing)

@@ -60,9 +60,11 @@ from asn.experiments.common import (
     make_batch,
     merge,
     move_goal,
+    noise_line,
     run_tasks,
     session_summary,
     states,
+    with_noise,
     wrapped,
 )
 from asn.experiments.measures import cluster_difference, cluster_interval
@@ -174,12 +176,13 @@ def run_placed(rnds, config: Config, session: Session, curve_every: int = 0) -> 
     return out
 
 
-def _cases(arithmetic: str) -> list[tuple[str, Config, str, int]]:
-    """(arithmetic, configuration, scale, C) of every row."""
+def _cases(arithmetic: str, noise: str = "lcg") -> list[tuple[str, Config, str, int]]:
+    """(arithmetic, configuration, scale, C) of every row, the float ones drawing `noise`."""
     cases = []
     for a in arithmetics(arithmetic):
         for encoder, sizes in ENCODINGS:
             config = Config.from_options(encoder=encoder, arithmetic=a, **sizes)
+            config = with_noise(config, noise)
             cases.append((a, config, "as given", SESSION.c))
             if encoder != Config().encoder:  # scaled to the 1982 ramps: not the ramps
                 cases.append((a, config, "scaled", scaled_c(config)))
@@ -190,14 +193,16 @@ def run(
     count=None,
     *,
     arithmetic: str = ARITHMETIC,
+    noise: str = "lcg",
     chunk=None,
     executor=None,
     workers=None,
     progress=None,
 ) -> dict:
-    """The experiment over `count` states (all 65,536 if None; or a list of states)."""
+    """The experiment over `count` states (all 65,536 if None; or a list of
+    states), the float runs drawing `noise` (:mod:`asn.cells.noise`)."""
     rnds = states(count)
-    cases = _cases(arithmetic)
+    cases = _cases(arithmetic, noise)
     pieces = chunks(rnds, chunk)
     tasks = [
         Task(
@@ -234,6 +239,7 @@ def run(
         "places": PLACES,
         "goals": np.unique(goals, axis=0).tolist(),
         "arithmetic": arithmetic,
+        "noise": noise,
         "rows": rows,
         "order": _order(rows, merged, places, "frozen"),
         "order_learned": _order(rows, merged, places, "learned"),
@@ -348,6 +354,7 @@ def format_table(document: dict, wide: bool = False) -> str:
         + _goal_lines(document)
         + _order_lines(document.get("order", []), "frozen")
         + _order_lines(document.get("order_learned", []), "d@" + str(_last(document)))
+        + noise_line(document)
     )
 
 
