@@ -16,6 +16,7 @@ import pytest
 from asn.census import APPENDIX_A, spread_states
 from asn.census import run_session as census_session
 from asn.commands.experiment import main
+from asn.core.plant import CartesianManipulator
 from asn.experiments import gantry as lab
 
 if not os.environ.get("DISPLAY"):
@@ -39,7 +40,7 @@ def result():
         keep=runs,
         progress=lambda done, total: told.append((done, total)),
     )
-    assert told == [(k, 8) for k in range(1, 9)]  # 2 states on 4 plants
+    assert told == [(2, 8), (4, 8), (6, 8), (8, 8)]  # runs: 2 states a task on 4 plants
     return document, runs
 
 
@@ -75,7 +76,7 @@ def test_a_run_equals_another_only_in_everything(changes, same):
 def test_between_learning_and_the_frozen_runs():
     seen = []
     session = SMALL.replace(learn_steps=(30,), frozen_steps=8)
-    arm = lab.CartesianManipulator()
+    arm = CartesianManipulator()
     run = lab.run_session(45974, arm, session, between=lambda: seen.append(arm.sense()))
     assert seen == [run.learning[-1]]  # once: after learning, before MOVE-TO
     assert run.learning[-1] != session.frozen_starts[0]
@@ -157,7 +158,7 @@ def test_the_gantry_lags_only_where_the_encoders_leave_the_set_points():
     run = lab.run_session(45974, g, SMALL.replace(learn_steps=(20,), frozen_steps=8))
     assert run.refused is None and 0 < run.lag <= 20 + 5 * 8
     assert lab.Run(0).lag == 0 and lab._lagging(g) == (list(g.sense()) != g.setpoint)
-    assert not lab._lagging(lab.CartesianManipulator())
+    assert not lab._lagging(CartesianManipulator())
 
 
 @needs_mujoco

@@ -33,11 +33,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from asn.batch import Batch
+from asn.batch.lane1982 import Lane1982
+from asn.cells import cell
 from asn.census import APPENDIX_A, TAIL, Session, period
+from asn.census.phases import frozen_runs, learn, session_batch
 from asn.census.runners import execute
 from asn.census.states import cycle_states
 from asn.core.machine import APPENDIX_A_RND, Machine
-from asn.core.plant import CartesianManipulator, PlantError
+from asn.core.plant import PlantError
 from asn.experiments import Experiment
 
 SETTLES = (0.1, 0.025, 0.02, 0.01, 0.005, 0.002)
@@ -132,15 +136,150 @@ def run_session(
     return run
 
 
-def _session_task(task: tuple[int, float | None, Session]) -> dict[str, Run]:
-    """One run of :func:`experiment` ({"run": Run}): RND state, settling time
-    (None: the crude arm), session."""
-    rnd, settle, session = task
-    if settle is None:
-        return {"run": run_session(rnd, CartesianManipulator(), session)}
+class _Lockstep:
+    """:func:`run_session` for many RND states on one plant each, the machines
+    stepped together: the network by the 1982 lane's numpy words
+    (:class:`asn.batch.lane1982.Lane1982`, each machine's arithmetic the
+    scalar Machine's), each plant by its own calls. SENSE reads the lane's
+    positions, which hold what the plants sensed; EVAL is the distance
+    encoder on them, the plant's own EVAL. A machine whose plant refuses
+    leaves the rest (its run says why) and is not stepped again."""
+
+    def __init__(self, rnds: Sequence[int], plants: Sequence, session: Session):
+        self.session = session
+        self.plants = list(plants)
+        self.runs = [Run(int(r)) for r in rnds]
+        self.live = list(range(len(self.runs)))
+        self.nsteps = 0
+        self.batch = Batch(
+            [r.rnd for r in self.runs], session.start, c=session.c, std=session.std, r=session.r
+        )
+
+    def _refuse(self, k: int, error: PlantError) -> None:
+        self.runs[k].refused = f"step {cell(self.nsteps) + 1}: {error}"
+
+    def _sensed(self) -> list[tuple[int, ...]]:
+        return [tuple(p.sense()) for p in self.plants]
+
+    def move_to(self, start: Sequence[int]) -> None:
+        """MOVE-TO on each live plant, then the batch's MOVE-TO to where each sensed."""
+        for k in list(self.live):
+            try:
+                self.plants[k].move_to(*start)
+            except PlantError as e:
+                self._refuse(k, e)
+                self.live.remove(k)
+        self.batch.move_to(self._sensed())
+
+    def steps(self, n: int, record: Callable[[Run], list]) -> None:
+        """n STEPS of every live machine, each sensed position appended to `record(run)`."""
+        lane = Lane1982(self.batch, 0, len(self.batch))
+        positions = self._sensed()
+        lane.pos[...] = np.array(positions, dtype=np.int16).T
+        for _ in range(n):
+            lane.sense()
+            lane.calc_act()
+            moves = lane.sgn.T.tolist()
+            for k in list(self.live):
+                plant = self.plants[k]
+                try:
+                    plant.act(moves[k])
+                except PlantError as e:
+                    self._refuse(k, e)
+                    self.live.remove(k)
+                    continue
+                position = positions[k] = tuple(plant.sense())
+                record(self.runs[k]).append(position)
+                self.runs[k].lag += list(position) != list(plant.setpoint)  # as _lagging's
+            lane.pos[...] = np.array(positions, dtype=np.int16).T
+            lane.eval()
+            lane.learn_net()
+            lane.traces()
+            self.nsteps += 1
+        lane.store(self.batch, 0, len(self.batch))
+
+    def session_runs(self) -> list[Run]:
+        """The session (see :func:`run_session`) from INIT on: the plants are at the start."""
+        session = self.session
+        self.batch.move_to(self._sensed())
+        self.batch.init()
+        self.steps(session.learn_steps[-1], lambda run: run.learning)
+        weights = self.batch.weights
+        for k in self.live:
+            self.runs[k].weights = weights[k].tolist()
+        self.batch.c = 0
+        self.batch.std = 0
+        for start in session.frozen_starts:
+            self.move_to(start)
+            for k in self.live:
+                self.runs[k].frozen.append([])
+            self.steps(session.frozen_steps, lambda run: run.frozen[-1])
+        return self.runs
+
+
+def run_sessions(rnds: Sequence[int], settle: float, session: Session = APPENDIX_A) -> list[Run]:
+    """:func:`run_session` from each state of `rnds` on a gantry of its own at
+    `settle`, the same runs to the last position, the machines stepped together.
+
+    Each gantry is a copy of one built and moved to the start once: every
+    run's MOVE-TO there is the same, from rest at the origin.
+    """
     from asn.plants.gantry import Gantry
 
-    return {"run": run_session(rnd, Gantry(settle=settle), session)}
+    first = Gantry(settle=settle)
+    try:
+        first.move_to(*session.start)
+    except PlantError as e:
+        return [Run(int(rnd), refused=f"step 1: {e}") for rnd in rnds]
+    plants = [first] + [first.copy() for _ in rnds[1:]]
+    return _Lockstep(rnds, plants, session).session_runs()
+
+
+def crude_runs(rnds: Sequence[int], session: Session = APPENDIX_A) -> list[Run]:
+    """:func:`run_session` from each state of `rnds` on the crude arm, the same
+    runs, on the batch engine (:mod:`asn.census.phases`, compiled where built)."""
+    b = session_batch(rnds, session)
+    learning = learn(b, session.learn_steps[-1], every=1, record=("position",))
+    assert learning is not None  # recorded every step
+    weights = b.weights
+    frozen = [p.transpose(1, 0, 2) for p in frozen_runs(b, session, keep=session.frozen_steps)]
+    return [
+        Run(
+            int(rnd),
+            learning=_path(learning["position"][:, k]),
+            frozen=[_path(path[k]) for path in frozen],
+            weights=weights[k].tolist(),
+        )
+        for k, rnd in enumerate(rnds)
+    ]
+
+
+def _path(positions: np.ndarray) -> list[tuple[int, ...]]:
+    return [tuple(p) for p in positions.tolist()]
+
+
+PIECE = 16
+"""RND states a task steps together on one gantry setting."""
+
+
+def _task_runs(task: tuple[tuple[int, ...], float | None, Session]) -> dict[str, list[Run]]:
+    """One task of :func:`experiment` ({"runs": [Run]}): RND states, settling
+    time (None: the crude arm), session."""
+    rnds, settle, session = task
+    if settle is None:
+        return {"runs": crude_runs(rnds, session)}
+    return {"runs": run_sessions(rnds, settle, session)}
+
+
+def _cost(task: tuple[tuple[int, ...], float | None, Session]) -> float:
+    """A task's time, roughly: MuJoCo's steps per ACT and the Python about them
+    (worth some four), per machine and step; the crude arm's batch next to nothing."""
+    from asn.plants.gantry import TIMESTEP
+
+    rnds, settle, session = task
+    if settle is None:
+        return 0.0
+    return len(rnds) * session.steps_per_run() * (max(1, round(settle / TIMESTEP)) + 4)
 
 
 def _distance(position: Sequence[int]) -> float:
@@ -231,13 +370,23 @@ def experiment(
     if not settles or any(not s > 0 for s in settles):
         raise ValueError("settling times must be positive seconds")
     plants: list[float | None] = [None, *settles]
-    tasks = [(rnd, settle, session) for settle in plants for rnd in rnds]
-    done = execute(_session_task, tasks, [1] * len(tasks), executor, workers, progress)
-    runs: list[Run] = [d["run"] for d in done]
-    crude = runs[: len(rnds)]
-    gantry: dict[float, list[Run]] = {
-        s: runs[(k + 1) * len(rnds) : (k + 2) * len(rnds)] for k, s in enumerate(settles)
-    }
+    pieces = [tuple(rnds[k : k + PIECE]) for k in range(0, len(rnds), PIECE)]
+    tasks = [(piece, settle, session) for settle in plants for piece in pieces]
+    order = sorted(range(len(tasks)), key=lambda k: -_cost(tasks[k]))  # longest first
+    done = execute(
+        _task_runs,
+        [tasks[k] for k in order],
+        [len(tasks[k][0]) for k in order],
+        executor,
+        workers,
+        progress,
+    )
+    ran = dict(zip(order, done, strict=True))
+    runs: dict[float | None, list[Run]] = {s: [] for s in plants}
+    for k, (_, settle, _) in enumerate(tasks):
+        runs[settle] += ran[k]["runs"]
+    crude = runs[None]
+    gantry: dict[float, list[Run]] = {s: runs[s] for s in settles}
     if keep is not None:
         keep["crude"] = crude
         keep.update(gantry)

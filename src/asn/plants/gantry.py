@@ -18,6 +18,7 @@ imported only when a Gantry is built.
 
 from __future__ import annotations
 
+import copy
 import io
 import os
 import struct
@@ -127,6 +128,16 @@ class Gantry:
         self.trail: list[tuple[float, float, float]] = []
         self._place(position)
 
+    def copy(self) -> Gantry:
+        """A gantry in the same state, moving on its own from here (the model shared,
+        the simulation's data copied whole)."""
+        twin = object.__new__(Gantry)
+        twin.__dict__.update(self.__dict__)
+        twin.data = copy.copy(self.data)
+        twin.setpoint = list(self.setpoint)
+        twin.trail = list(self.trail)
+        return twin
+
     @property
     def stepsize(self) -> int:
         return self._stepsize
@@ -138,14 +149,16 @@ class Gantry:
     # -- the Plant protocol -------------------------------------------------
     def sense(self) -> Joints:
         """The encoders: each joint in counts, to the nearest."""
-        return tuple(cell(round(q / COUNT)) for q in self.data.qpos[:3])
+        x, y, z = self.data.qpos[:3].tolist()
+        return (cell(round(x / COUNT)), cell(round(y / COUNT)), cell(round(z / COUNT)))
 
     def act(self, moves: Sequence[int]) -> None:
         """Move each servo's set point by move * STEPSIZE counts; wait SETTLE."""
         if len(moves) != 3:
             raise PlantError(f"gantry: {len(moves)} moves for 3 joints")
-        target = [s + int(m) * self._stepsize for s, m in zip(self.setpoint, moves, strict=False)]
-        self._command(target, "ACT")
+        step = self._stepsize
+        (x, y, z), (mx, my, mz) = self.setpoint, moves
+        self._command([x + int(mx) * step, y + int(my) * step, z + int(mz) * step], "ACT")
         self._run(self.settle)
 
     def eval(self) -> int:
@@ -165,20 +178,21 @@ class Gantry:
         self.goal = axis_cells(goal, 3, "!GOAL")
 
     # -- the physics ------------------------------------------------------------
-    def _command(self, target: Sequence[int], word: str) -> None:
+    def _command(self, target: list[int], word: str) -> None:
         limit = round(self.physics["travel"] / COUNT)
-        if any(abs(t) > limit for t in target):
+        if max(target) > limit or -min(target) > limit:
             raise PlantError(
                 f"gantry: {word} to {' '.join(map(str, target))} is beyond "
                 f"the travel of +-{limit} counts; refused"
             )
-        self.setpoint = list(target)
+        self.setpoint = target
         self.data.ctrl[:3] = [t * COUNT for t in target]
 
     def _run(self, seconds: float) -> None:
-        for _ in range(max(1, round(seconds / self.model.opt.timestep))):
-            self._mj.mj_step(self.model, self.data)
-        self.trail.append(tuple(self.data.site_xpos[0]))
+        """`seconds` of simulated time (at least one timestep), MuJoCo's steps in one call."""
+        steps = max(1, round(seconds / self.model.opt.timestep))
+        self._mj.mj_step(self.model, self.data, nstep=steps)
+        self.trail.append(tuple(self.data.site_xpos[0].tolist()))
 
     def _run_until_still(self) -> None:
         waited = 0.0
