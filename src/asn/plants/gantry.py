@@ -120,6 +120,8 @@ class Gantry:
             raise ValueError(f"unknown gantry constant {sorted(unknown)[0]}")
         self.physics = {**PHYSICS, **physics}
         self.model = mujoco.MjModel.from_xml_string(MODEL.format(**self.physics))
+        self._limit = round(self.physics["travel"] / COUNT)
+        self._timestep = float(self.model.opt.timestep)
         self.data = mujoco.MjData(self.model)
         self.settle = float(settle)
         self.goal = tuple(cell(int(g)) for g in goal)
@@ -139,6 +141,16 @@ class Gantry:
         return twin
 
     @property
+    def data(self):
+        """The simulation's state (mujoco.MjData)."""
+        return self._data
+
+    @data.setter
+    def data(self, value) -> None:
+        self._data = value
+        self._qpos, self._ctrl, self._tool = value.qpos, value.ctrl, value.site_xpos
+
+    @property
     def stepsize(self) -> int:
         return self._stepsize
 
@@ -149,7 +161,7 @@ class Gantry:
     # -- the Plant protocol -------------------------------------------------
     def sense(self) -> Joints:
         """The encoders: each joint in counts, to the nearest."""
-        x, y, z = self.data.qpos[:3].tolist()
+        x, y, z = self._qpos[:3].tolist()
         return (cell(round(x / COUNT)), cell(round(y / COUNT)), cell(round(z / COUNT)))
 
     def act(self, moves: Sequence[int]) -> None:
@@ -179,20 +191,20 @@ class Gantry:
 
     # -- the physics ------------------------------------------------------------
     def _command(self, target: list[int], word: str) -> None:
-        limit = round(self.physics["travel"] / COUNT)
+        limit = self._limit
         if max(target) > limit or -min(target) > limit:
             raise PlantError(
                 f"gantry: {word} to {' '.join(map(str, target))} is beyond "
                 f"the travel of +-{limit} counts; refused"
             )
         self.setpoint = target
-        self.data.ctrl[:3] = [t * COUNT for t in target]
+        self._ctrl[:3] = [t * COUNT for t in target]
 
     def _run(self, seconds: float) -> None:
         """`seconds` of simulated time (at least one timestep), MuJoCo's steps in one call."""
-        steps = max(1, round(seconds / self.model.opt.timestep))
-        self._mj.mj_step(self.model, self.data, nstep=steps)
-        self.trail.append(tuple(self.data.site_xpos[0].tolist()))
+        steps = max(1, round(seconds / self._timestep))
+        self._mj.mj_step(self.model, self._data, nstep=steps)
+        self.trail.append(tuple(self._tool[0].tolist()))
 
     def _run_until_still(self) -> None:
         waited = 0.0
