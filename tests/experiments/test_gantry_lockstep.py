@@ -103,6 +103,7 @@ def test_a_copy_of_a_gantry_moves_on_its_own():
     assert twin.data.qvel.tolist() == fresh.data.qvel.tolist()
     assert twin.setpoint == fresh.setpoint == [12, 9, 12]
     assert g.setpoint == [10, 10, 10] and g.sense() == (10, 10, 10)
+    assert g.data.ctrl.tolist() == [0.01, 0.01, 0.01] != twin.data.ctrl.tolist()
     assert len(twin.trail) == len(g.trail) + 3 and twin.model is g.model
 
 

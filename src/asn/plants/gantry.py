@@ -40,7 +40,9 @@ TIMESTEP = 0.002
 
 MODEL = """
 <mujoco model="asn-gantry">
-  <option timestep="{timestep}" gravity="0 0 -9.81"/>
+  <option timestep="{timestep}" gravity="0 0 -9.81">
+    <flag contact="disable"/>  <!-- no geom collides (contype 0): no collision pass -->
+  </option>
   <default>
     <joint type="slide" damping="{damping}" frictionloss="{friction}"
            limited="true" range="-{travel} {travel}"/>
