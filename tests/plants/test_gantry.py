@@ -136,3 +136,30 @@ def test_a_picture_of_the_gantry_and_its_trail():
     except PlantError as e:
         pytest.skip(str(e))
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000
+
+
+def test_no_geom_collides_so_the_collision_pass_is_off():
+    g = Gantry()
+    assert not g.model.geom_contype.any() and not g.model.geom_conaffinity.any()
+    assert g.model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CONTACT
+
+
+def test_act_and_sense_follow_the_simulation_the_gantry_holds():
+    g, other = Gantry(), Gantry()
+    other.move_to(5, -5, 7)
+    g.data = other.data  # SENSE and ACT read and drive the new data, not the old
+    assert g.sense() == (5, -5, 7)
+    g.setpoint = [5, -5, 7]
+    g.act((1, 1, -1))
+    assert other.data.ctrl.tolist() == [6 * COUNT, -4 * COUNT, 6 * COUNT]
+    assert len(g.trail) == 1 and g.trail[0] == tuple(other.data.site_xpos[0].tolist())
+
+
+@pytest.mark.parametrize(
+    "settle, steps", [(0.1, 50), (0.025, 12), (0.005, 2), (0.003, 2), (0.002, 1), (0.0001, 1)]
+)
+def test_an_act_waits_its_settling_time_in_mujoco_steps(settle, steps):
+    g = Gantry(settle=settle)
+    before = g.data.time
+    g.act((0, 0, 0))
+    assert round((g.data.time - before) / 0.002) == steps
