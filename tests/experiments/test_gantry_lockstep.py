@@ -81,11 +81,12 @@ def test_the_cases_above_happen():
 
 
 def test_the_crude_runs_on_the_batch_are_the_machines_own():
-    session = SHORT.replace(learn_steps=(50,))
+    session = SHORT  # two checkpoints: learning runs to the last
     batch = lab.crude_runs(RNDS, session)
     alone = [lab.run_session(r, CartesianManipulator(), session) for r in RNDS]
     assert [_fields(r) for r in batch] == [_fields(r) for r in alone]
     assert all(isinstance(p, tuple) for r in batch for p in r.learning + r.frozen[0])
+    assert [len(r.learning) for r in batch] == [60, 60, 60]
 
 
 @needs_mujoco
@@ -126,8 +127,13 @@ def test_the_runs_are_tasks_on_the_executor_longest_first(monkeypatch):
     rnds, settles = RNDS, (0.005, 0.1, 0.02)
     executor = _Recorder()
     session = SHORT.replace(learn_steps=(20,))
-    on_it = lab.experiment(rnds, settles, session=session, executor=executor)
+    kept = {}
+    on_it = lab.experiment(rnds, settles, session=session, executor=executor, keep=kept)
     assert on_it == lab.experiment(rnds, settles, session=session)
+    assert [_fields(r) for r in kept["crude"]] == [_fields(r) for r in lab.crude_runs(rnds, session)]
+    for settle in settles:  # the pieces put back in the sample's order
+        alone = lab.run_sessions(rnds, settle, session)
+        assert [_fields(r) for r in kept[settle]] == [_fields(r) for r in alone]
     plants = [(t[1], t[0]) for t in executor.tasks]
     assert plants == [
         (0.1, (45974, 29590)),  # cost 2 runs x (50 MuJoCo steps + 4)
@@ -145,7 +151,13 @@ def test_the_runs_are_tasks_on_the_executor_longest_first(monkeypatch):
 
 @pytest.mark.parametrize(
     "settle, runs, cost",
-    [(None, 3, 0.0), (0.1, 1, 2500 * 54), (0.1, 2, 2 * 2500 * 54), (0.002, 1, 2500 * 5)],
+    [
+        (None, 3, 0.0),
+        (0.1, 1, 2500 * 54),
+        (0.1, 2, 2 * 2500 * 54),
+        (0.002, 1, 2500 * 5),
+        (0.0005, 1, 2500 * 5),  # an ACT is at least one MuJoCo step
+    ],
 )
 def test_a_tasks_cost(settle, runs, cost):
     assert lab._cost((tuple(range(runs)), settle, APPENDIX_A)) == cost
