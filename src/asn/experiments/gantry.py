@@ -21,6 +21,11 @@ per settling time, over the sample:
 - *refused* runs: a set point beyond the gantry's travel ends the run with
   a :class:`PlantError` (the crude arm has no travel); such a run counts in
   no other measure.
+
+:func:`run_session` runs one session on one Machine: the reference, and
+what the pictures draw. The experiment runs the same sessions many at a
+time (:func:`run_sessions`, :func:`crude_runs`), held equal to it run by
+run by the tests.
 """
 
 from __future__ import annotations
@@ -357,9 +362,11 @@ def experiment(
 
     Returns plain JSON: the sample, the crude arm's figures, and one entry
     per settling time (see the module's text). `keep`, if given, receives
-    the runs themselves: {"crude": [Run], settle: [Run]}. Each run a task
-    (:func:`asn.census.runners.execute`): on `executor` if given, else on
-    a process pool of `workers` (None: every core), here with one.
+    the runs themselves: {"crude": [Run], settle: [Run]}. Each :data:`PIECE`
+    states of the sample on one plant are a task
+    (:func:`asn.census.runners.execute`), handed out longest first (by
+    :func:`_cost`): on `executor` if given, else on a process pool of
+    `workers` (None: every core), here with one. `progress` counts runs.
     """
     from asn.plants.gantry import Gantry  # noqa: F401  (without MuJoCo, an ImportError now)
 
