@@ -106,8 +106,8 @@ def _draws(rng: np.random.Generator, count: int, resamples: int) -> np.ndarray:
     return rng.integers(0, count, size=(resamples, count))
 
 
-BLOCK = 256
-"""Resamples counted at once by the median's and the mean's fast path."""
+CELLS = 1 << 20
+"""Values a vectorised statistic holds at once (resamples times values a resample)."""
 
 
 def _estimates(data: np.ndarray, rows: np.ndarray, statistic: Statistic) -> np.ndarray:
@@ -130,35 +130,73 @@ def _resample(data: np.ndarray, row: np.ndarray) -> np.ndarray:
     return data[..., row].reshape(-1)
 
 
-def _counts(rows: np.ndarray, count: int):
-    """Per block of resamples, (first row, draws of each state): (block, count)."""
-    for first in range(0, len(rows), BLOCK):
-        block = rows[first : first + BLOCK]
-        offsets = (np.arange(len(block))[:, None] * count + block).reshape(-1)
-        yield first, np.bincount(offsets, minlength=len(block) * count).reshape(len(block), count)
+def _blocks(resamples: int, width: int):
+    """(first, stop) of consecutive resamples, at most :data:`CELLS` values of
+    `width` a resample at once (at least one resample)."""
+    step = max(1, CELLS // max(1, width))
+    for first in range(0, resamples, step):
+        yield first, min(first + step, resamples)
+
+
+def _draw_counts(rows: np.ndarray, count: int) -> np.ndarray:
+    """(resamples, count): how often each of `count` units each row draws."""
+    offsets = (np.arange(len(rows))[:, None] * count + rows).reshape(-1)
+    return np.bincount(offsets, minlength=len(rows) * count).reshape(len(rows), count)
+
+
+def _passed(rows: np.ndarray, count: int, unit: np.ndarray) -> np.ndarray:
+    """(resamples, values): per resample, the draws of the sorted values' units
+    (`unit`, one per value) summed along the sorted order."""
+    return np.cumsum(_draw_counts(rows, count)[:, unit], axis=1)
+
+
+def _holding(passed: np.ndarray, rank: np.ndarray) -> np.ndarray:
+    """Per resample, the sorted value at 0-based `rank` of its draws: the first
+    where `passed` exceeds `rank` (np.searchsorted(passed, rank + 1) a row)."""
+    return np.count_nonzero(passed <= np.reshape(rank, (-1, 1)), axis=1)
+
+
+def _middle(total):
+    """The 0-based ranks of the two middle values of `total` (equal when odd)."""
+    return (total - 1) // 2, total // 2
 
 
 def _medians(data: np.ndarray, rows: np.ndarray) -> np.ndarray:
     count = data.shape[-1]
     flat = data.reshape(-1)
     order = np.argsort(flat, kind="stable")
-    values, state = flat[order], order % count
-    total = flat.size
-    ranks = [total // 2, total // 2] if total % 2 else [total // 2 - 1, total // 2]
+    values, unit = flat[order], order % count
+    low, high = _middle(np.int64(flat.size))
     out = np.empty(len(rows))
-    for first, counts in _counts(rows, count):
-        for k, draws in enumerate(counts):
-            passed = np.cumsum(draws[state])
-            low, high = np.searchsorted(passed, np.array(ranks) + 1)
-            out[first + k] = (values[low] + values[high]) / 2
+    for first, stop in _blocks(len(rows), flat.size):
+        passed = _passed(rows[first:stop], count, unit)
+        out[first:stop] = (values[_holding(passed, low)] + values[_holding(passed, high)]) / 2
     return out
 
 
 def _means(data: np.ndarray, rows: np.ndarray) -> np.ndarray:
     sums = data.reshape(-1, data.shape[-1]).sum(axis=0)
     out = np.empty(len(rows))
-    for first in range(0, len(rows), BLOCK):
-        out[first : first + BLOCK] = sums[rows[first : first + BLOCK]].sum(axis=1) / data.size
+    for first, stop in _blocks(len(rows), rows.shape[-1]):
+        out[first:stop] = sums[rows[first:stop]].sum(axis=1) / data.size
+    return out
+
+
+def _each_row(
+    values: np.ndarray, rows: np.ndarray, statistic: Statistic, members: np.ndarray | None = None
+) -> np.ndarray:
+    """`statistic(values[row])` for each row of indices (each index standing for
+    its row of `members` where given, the rows of indices joined): np.mean and
+    np.median along the rows of a block at once (the same floats: numpy reduces
+    and partitions each row as it does one array), anything else a row at a time."""
+    if members is None:
+        members = np.arange(values.size)[:, None]
+    if statistic is not np.mean and statistic is not np.median:
+        return np.array([statistic(values[members[row].reshape(-1)]) for row in rows])
+    out = np.empty(len(rows))
+    for first, stop in _blocks(len(rows), rows.shape[-1] * members.shape[-1]):
+        chosen = members[rows[first:stop]].reshape(stop - first, -1)
+        out[first:stop] = statistic(values[chosen], axis=1)
     return out
 
 
@@ -433,11 +471,48 @@ def _clusters(values, clusters) -> tuple[np.ndarray, list[np.ndarray]]:
     return data, [np.flatnonzero(which == k) for k in range(names.size)]
 
 
-def _placement_resamples(members: list[np.ndarray], resamples: int, seed: int):
-    """Each resample's value indices: as many placements as there are, drawn
-    with replacement from a seeded generator, every value of each."""
-    for row in _draws(np.random.default_rng(seed), len(members), resamples):
-        yield np.concatenate([members[k] for k in row])
+def _placement_rows(members: list[np.ndarray], resamples: int, seed: int) -> np.ndarray:
+    """(resamples, placements): the placements each resample draws, as many as
+    there are, with replacement from a seeded generator."""
+    return _draws(np.random.default_rng(seed), len(members), resamples)
+
+
+def _over_placements(
+    data: np.ndarray, members: list[np.ndarray], rows: np.ndarray, statistic: Statistic
+) -> np.ndarray:
+    """`statistic` of each resample: every value of each placement its row
+    draws, in the row's order. The median of values with an order (no NaN, no
+    -0.0 beside 0.0) counts draws (:func:`_placement_medians`); the mean and
+    median of placements of one size take whole blocks of rows
+    (:func:`_each_row`); anything else one resample at a time."""
+    if statistic is np.median and _ordered(data):
+        return _placement_medians(data, members, rows)
+    if len({m.size for m in members}) == 1:
+        return _each_row(data, rows, statistic, np.stack(members))
+    return np.array([statistic(data[np.concatenate([members[k] for k in row])]) for row in rows])
+
+
+def _ordered(data: np.ndarray) -> bool:
+    """Whether sorting `data` fixes every order statistic's float: no NaN (np.median's
+    answer is then NaN) and no -0.0 (equal to 0.0, so either may be picked)."""
+    return not (np.isnan(data).any() or (np.signbit(data) & (data == 0)).any())
+
+
+def _placement_medians(data: np.ndarray, members: list[np.ndarray], rows: np.ndarray):
+    """The median of each resample of placements, as np.median gives it: the
+    middle value of its draws (the mean of the two middle ones when even)."""
+    unit = np.empty(data.size, dtype=np.int64)
+    for k, member in enumerate(members):
+        unit[member] = k
+    order = np.argsort(data, kind="stable")
+    values, unit = data[order], unit[order]
+    out = np.empty(len(rows))
+    for first, stop in _blocks(len(rows), data.size):
+        passed = _passed(rows[first:stop], len(members), unit)
+        low, high = _middle(passed[:, -1])
+        below, above = values[_holding(passed, low)], values[_holding(passed, high)]
+        out[first:stop] = np.where(low == high, below, (below + above) / 2)
+    return out
 
 
 def _contrast(difference: float, interval: tuple[float, float]) -> dict:
@@ -467,9 +542,8 @@ def cluster_interval(
     {'estimate': 3.0, 'interval': [1.0, 5.0], 'clusters': 2}
     """
     data, members = _clusters(values, clusters)
-    estimates = np.array(
-        [statistic(data[chosen]) for chosen in _placement_resamples(members, resamples, seed)]
-    )
+    rows = _placement_rows(members, resamples, seed)
+    estimates = _over_placements(data, members, rows, statistic)
     return {
         "estimate": float(statistic(data)),
         "interval": list(_percentiles(estimates, level)),
@@ -504,11 +578,9 @@ def cluster_difference(
     if a.shape != b.shape:
         raise ValueError(f"paired values need equal shapes, not {a.shape} and {b.shape}")
     _, members = _clusters(a, clusters)
-    estimates = np.array(
-        [
-            statistic(a[chosen]) - statistic(b[chosen])
-            for chosen in _placement_resamples(members, resamples, seed)
-        ]
+    rows = _placement_rows(members, resamples, seed)
+    estimates = _over_placements(a, members, rows, statistic) - _over_placements(
+        b, members, rows, statistic
     )
     each_a = [float(statistic(a[m])) for m in members]
     each_b = [float(statistic(b[m])) for m in members]
@@ -549,9 +621,7 @@ def unpaired_difference(
     rng = np.random.default_rng(seed)
     rows_a = _draws(rng, a.size, resamples)
     rows_b = _draws(rng, b.size, resamples)
-    estimates = np.array(
-        [statistic(a[x]) - statistic(b[y]) for x, y in zip(rows_a, rows_b, strict=True)]
-    )
+    estimates = _each_row(a, rows_a, statistic) - _each_row(b, rows_b, statistic)
     return {
         **_contrast(float(statistic(a) - statistic(b)), _percentiles(estimates, level)),
         "mann_whitney_p": mann_whitney(a, b),
