@@ -42,7 +42,7 @@ KINDS = ["ties", "normal", "nan", "zeros", "inf"]
 # mid-way and whole
 SHAPES = [
     ((1,), 5, 1),
-    ((7,), 300, 1 << 20),
+    ((7,), 300, 1 << 16),
     ((8,), 257, 8),
     ((3, 5), 40, 16),
     ((3, 5), 40, 15),
@@ -80,9 +80,9 @@ def test_block_rows_give_todays_estimates():
 
 # (the placement of each value, resamples, CELLS): one size, many sizes, one placement
 PLACEMENTS = [
-    (np.repeat(np.arange(4), 3), 200, 1 << 20),
+    (np.repeat(np.arange(4), 3), 200, 1 << 16),
     (np.repeat(np.arange(4), 3), 200, 5),
-    (np.array([0, 1, 1, 2, 2, 2, 5, 5, 5, 5]), 300, 1 << 20),
+    (np.array([0, 1, 1, 2, 2, 2, 5, 5, 5, 5]), 300, 1 << 16),
     (np.array([0, 1, 1, 2, 2, 2, 5, 5, 5, 5]), 300, 10),
     (np.array([3, 3, 3]), 7, 1),
     (np.array([9, 0, 9, 4, 0, 9, 4, 4, 1]), 64, 17),
@@ -102,7 +102,7 @@ def test_the_placement_resamples_give_todays_estimates(kind, labels, resamples, 
 
 
 @pytest.mark.parametrize("kind", KINDS)
-@pytest.mark.parametrize("size, resamples, cells", [(1, 3, 1), (5, 100, 7), (33, 250, 1 << 20)])
+@pytest.mark.parametrize("size, resamples, cells", [(1, 3, 1), (5, 100, 7), (33, 250, 1 << 16)])
 @pytest.mark.parametrize("statistic", STATISTICS)
 def test_the_unpaired_resamples_give_todays_estimates(kind, size, resamples, cells, statistic):
     values = sample(kind, (size,), seed=size)

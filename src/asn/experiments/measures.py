@@ -106,7 +106,7 @@ def _draws(rng: np.random.Generator, count: int, resamples: int) -> np.ndarray:
     return rng.integers(0, count, size=(resamples, count))
 
 
-CELLS = 1 << 20
+CELLS = 1 << 16
 """Values a vectorised statistic holds at once (resamples times values a resample)."""
 
 
@@ -144,21 +144,21 @@ def _draw_counts(rows: np.ndarray, count: int) -> np.ndarray:
     return np.bincount(offsets, minlength=len(rows) * count).reshape(len(rows), count)
 
 
-def _passed(rows: np.ndarray, count: int, unit: np.ndarray) -> np.ndarray:
-    """(resamples, values): per resample, the draws of the sorted values' units
-    (`unit`, one per value) summed along the sorted order."""
-    return np.cumsum(_draw_counts(rows, count)[:, unit], axis=1)
-
-
-def _holding(passed: np.ndarray, rank: np.ndarray) -> np.ndarray:
-    """Per resample, the sorted value at 0-based `rank` of its draws: the first
-    where `passed` exceeds `rank` (np.searchsorted(passed, rank + 1) a row)."""
-    return np.count_nonzero(passed <= np.reshape(rank, (-1, 1)), axis=1)
-
-
-def _middle(total):
-    """The 0-based ranks of the two middle values of `total` (equal when odd)."""
-    return (total - 1) // 2, total // 2
+def _middles(rows: np.ndarray, count: int, unit: np.ndarray, totals: np.ndarray):
+    """Per resample (a row of `rows`, units below `count` drawn), the indices in
+    the sorted values (`unit`: the unit of each) of the two middle values of its
+    `totals` draws (equal when odd): each sorted value weighed by its unit's
+    draws, the block's rows summed one after another in one running sum, each
+    row's middle ranks searched in it past the rows before (as
+    np.searchsorted(np.cumsum(weights), rank + 1) does a row at a time)."""
+    kind = np.int32 if int(totals.sum()) < 2**31 else np.int64
+    passed = np.cumsum(_draw_counts(rows, count).astype(kind)[:, unit], axis=None, dtype=kind)
+    before = np.cumsum(totals) - totals
+    ranks = np.concatenate([before + (totals - 1) // 2, before + totals // 2]) + 1
+    found = (
+        np.searchsorted(passed, ranks.astype(kind)) - np.tile(np.arange(len(rows)), 2) * unit.size
+    )
+    return found[: len(rows)], found[len(rows) :]
 
 
 def _medians(data: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -166,11 +166,11 @@ def _medians(data: np.ndarray, rows: np.ndarray) -> np.ndarray:
     flat = data.reshape(-1)
     order = np.argsort(flat, kind="stable")
     values, unit = flat[order], order % count
-    low, high = _middle(np.int64(flat.size))
     out = np.empty(len(rows))
     for first, stop in _blocks(len(rows), flat.size):
-        passed = _passed(rows[first:stop], count, unit)
-        out[first:stop] = (values[_holding(passed, low)] + values[_holding(passed, high)]) / 2
+        totals = np.full(stop - first, flat.size, dtype=np.int64)
+        low, high = _middles(rows[first:stop], count, unit, totals)
+        out[first:stop] = (values[low] + values[high]) / 2
     return out
 
 
@@ -506,12 +506,13 @@ def _placement_medians(data: np.ndarray, members: list[np.ndarray], rows: np.nda
         unit[member] = k
     order = np.argsort(data, kind="stable")
     values, unit = data[order], unit[order]
+    sizes = np.array([member.size for member in members])
     out = np.empty(len(rows))
     for first, stop in _blocks(len(rows), data.size):
-        passed = _passed(rows[first:stop], len(members), unit)
-        low, high = _middle(passed[:, -1])
-        below, above = values[_holding(passed, low)], values[_holding(passed, high)]
-        out[first:stop] = np.where(low == high, below, (below + above) / 2)
+        totals = sizes[rows[first:stop]].sum(axis=1)
+        low, high = _middles(rows[first:stop], len(members), unit, totals)
+        below, above = values[low], values[high]
+        out[first:stop] = np.where(totals % 2 == 1, below, (below + above) / 2)
     return out
 
 
