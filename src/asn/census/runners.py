@@ -41,6 +41,17 @@ from asn.census.states import cycle_states
 
 DEFAULT_CHUNK = 4096  # RND states per task
 
+POOL_THRESHOLD = 500_000
+"""Machine-steps below which a job left to choose its workers runs here, not on a
+fresh pool. Measured at the experiments' quick sizes, one worker against two on two
+loaded cores (fresh processes, 3 rounds): goal (352,000 machine-steps) and
+arithmetic (320,000) took 0.1-0.2 s more wall and 0.07 s more CPU on the pool
+(forking, the workers' exits), actuator (640,000) 0.1 s more; representation
+(600,000, 0.35 M machine-steps a CPU second) broke about even and the critic
+(1,040,000, 0.17 M a CPU second) gained. The slowest lane's job just under the
+threshold would lose about 1.3 s on two idle cores; a faster lane's gains at most
+the pool's start."""
+
 ProgressFunction = Callable[[int, int], None]
 """Told (machine-steps done, machine-steps in all) as a job goes."""
 
@@ -236,7 +247,9 @@ def execute(
 
     On `executor` if given; else on a process pool of `workers` processes
     (default: every core), or in this process with one worker or one task,
-    through `here(task, tell)` where given (it tells its own progress).
+    or when `workers` is left None and the costs sum to less than
+    :data:`POOL_THRESHOLD` machine-steps (:func:`runs_here`), through
+    `here(task, tell)` where given (it tells its own progress).
     `progress(done, total)` counts the tasks' `costs` as they end.
     `warm()`, where given, readies a process for the tasks: on a local
     pool it runs here before the workers fork (or in each worker as it
@@ -250,14 +263,13 @@ def execute(
         if progress is not None:
             progress(done, total)
 
-    workers = worker_count(workers)
-    if executor is None and (workers == 1 or len(tasks) <= 1):
+    if executor is None and runs_here(workers, len(tasks), total):
         return [
             _here(function, here, task, cost, tell) for task, cost in zip(tasks, costs, strict=True)
         ]
     if executor is not None:
         return _on(executor, function, tasks, costs, tell)
-    pool = _pool(min(workers, len(tasks)), warm)
+    pool = _pool(min(worker_count(workers), len(tasks)), warm)
     try:
         return _on(pool, function, tasks, costs, tell)
     except KeyboardInterrupt:  # Ctrl-C: the tasks running are dropped, not waited for
@@ -265,6 +277,20 @@ def execute(
         raise
     finally:
         pool.shutdown(cancel_futures=True)
+
+
+def runs_here(workers: int | None, tasks: int, cost: int) -> bool:
+    """Whether a job of `tasks` costing `cost` machine-steps runs in this process
+    rather than on a fresh pool: one worker, one task, or `workers` left None
+    and less than :data:`POOL_THRESHOLD` machine-steps (a pool would not pay
+    for its start). Tasks are deterministic: the results are the same either way.
+
+    >>> runs_here(None, 8, 499_999), runs_here(None, 8, 500_000), runs_here(2, 8, 10)
+    (True, False, False)
+    """
+    if workers is None and cost < POOL_THRESHOLD:
+        return True
+    return worker_count(workers) == 1 or tasks <= 1
 
 
 def pool_context():
