@@ -10,6 +10,7 @@ import pytest
 
 from asn.experiments import measures
 from support.measures_reference import (
+    reference_block_rows,
     reference_each_row,
     reference_estimates,
     reference_over_placements,
@@ -67,6 +68,16 @@ def test_the_state_resamples_give_todays_estimates(kind, shape, resamples, cells
     with mock.patch.object(measures, "CELLS", cells):
         found = measures._estimates(data, rows, statistic)
     assert same(found, reference_estimates(data, rows, statistic))
+
+
+@pytest.mark.parametrize(
+    "count, block, resamples",
+    [(1, 1, 3), (5, 5, 4), (5, 2, 9), (16, 3, 50), (97, 10, 20), (8, 99, 2)],
+)
+def test_block_rows_wrap_as_a_remainder_does(count, block, resamples):
+    found = measures.block_rows(count, block, resamples, seed=count)
+    today = reference_block_rows(count, block, resamples, seed=count)
+    assert found.dtype == today.dtype and found.tolist() == today.tolist()
 
 
 def test_block_rows_give_todays_estimates():

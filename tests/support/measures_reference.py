@@ -56,3 +56,12 @@ def reference_over_placements(data, members, rows, statistic):
 def reference_each_row(values, rows, statistic):
     """Each side of unpaired_difference's resamples."""
     return np.array([statistic(values[row]) for row in rows])
+
+
+def reference_block_rows(count, block, resamples, seed=1982):
+    """block_rows' indices, wrapped by a remainder."""
+    block = min(max(1, int(block)), count)
+    blocks = (count + block - 1) // block
+    starts = np.random.default_rng(seed).integers(0, count, size=(resamples, blocks))
+    rows = (starts[:, :, None] + np.arange(block)) % count
+    return rows.reshape(resamples, -1)[:, :count]

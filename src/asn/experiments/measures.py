@@ -362,8 +362,8 @@ def block_rows(count: int, block: int, resamples: int, seed: int = 1982) -> np.n
     block = min(max(1, int(block)), count)
     blocks = (count + block - 1) // block
     starts = np.random.default_rng(seed).integers(0, count, size=(resamples, blocks))
-    rows = (starts[:, :, None] + np.arange(block)) % count
-    return rows.reshape(resamples, -1)[:, :count]
+    rows = (starts[:, :, None] + np.arange(block)).reshape(resamples, -1)[:, :count]
+    return np.where(rows < count, rows, rows - count)  # below 2 * count: one wrap at most
 
 
 def block_interval(
