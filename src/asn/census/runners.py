@@ -26,6 +26,7 @@ import multiprocessing
 import os
 import sys
 import threading
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -42,15 +43,20 @@ from asn.census.states import cycle_states
 DEFAULT_CHUNK = 4096  # RND states per task
 
 POOL_THRESHOLD = 500_000
-"""Machine-steps below which a job left to choose its workers runs here, not on a
-fresh pool. Measured at the experiments' quick sizes, one worker against two on two
-loaded cores (fresh processes, 3 rounds): goal (352,000 machine-steps) and
-arithmetic (320,000) took 0.1-0.2 s more wall and 0.07 s more CPU on the pool
-(forking, the workers' exits), actuator (640,000) 0.1 s more; representation
-(600,000, 0.35 M machine-steps a CPU second) broke about even and the critic
-(1,040,000, 0.17 M a CPU second) gained. The slowest lane's job just under the
-threshold would lose about 1.3 s on two idle cores; a faster lane's gains at most
-the pool's start."""
+"""Machine-steps below which a job left to choose its workers starts here, not on a
+fresh pool (and stays here while it is quick, :data:`POOL_SECONDS`). Measured at
+the experiments' quick sizes, one worker against two on two loaded cores (fresh
+processes, 3 rounds): goal (352,000 machine-steps) and arithmetic (320,000) took
+0.1-0.2 s more wall and 0.07 s more CPU on the pool (forking, the workers' exits),
+actuator (640,000) 0.1 s more; representation (600,000, 0.35 M machine-steps a CPU
+second) broke about even and the critic (1,040,000, 0.17 M a CPU second) gained."""
+
+POOL_SECONDS = 0.1
+"""Wall seconds a job under :data:`POOL_THRESHOLD` runs here before the tasks left
+go to a pool: about what a fresh pool costs (the same measurement). Machine-steps
+are not seconds alike in every lane (the layers' tabular control runs about 0.025 M
+a CPU second, twenty times below the goal's lanes), so a slow job's tasks still
+share the cores, at most this and one task late."""
 
 ProgressFunction = Callable[[int, int], None]
 """Told (machine-steps done, machine-steps in all) as a job goes."""
@@ -247,9 +253,10 @@ def execute(
 
     On `executor` if given; else on a process pool of `workers` processes
     (default: every core), or in this process with one worker or one task,
-    or when `workers` is left None and the costs sum to less than
-    :data:`POOL_THRESHOLD` machine-steps (:func:`runs_here`), through
-    `here(task, tell)` where given (it tells its own progress).
+    through `here(task, tell)` where given (it tells its own progress). With
+    `workers` left None, a job of less than :data:`POOL_THRESHOLD`
+    machine-steps runs here while it takes under :data:`POOL_SECONDS`, and only
+    the tasks left go to a pool (:func:`starts_here`).
     `progress(done, total)` counts the tasks' `costs` as they end.
     `warm()`, where given, readies a process for the tasks: on a local
     pool it runs here before the workers fork (or in each worker as it
@@ -263,15 +270,17 @@ def execute(
         if progress is not None:
             progress(done, total)
 
-    if executor is None and runs_here(workers, len(tasks), total):
-        return [
-            _here(function, here, task, cost, tell) for task, cost in zip(tasks, costs, strict=True)
-        ]
+    if executor is None and (worker_count(workers) == 1 or len(tasks) <= 1):
+        return _all_here(function, here, tasks, costs, tell)
     if executor is not None:
         return _on(executor, function, tasks, costs, tell)
+    first = _while_quick(function, here, tasks, costs, tell) if starts_here(workers, total) else []
+    tasks, costs = tasks[len(first) :], costs[len(first) :]
+    if len(tasks) <= 1:
+        return first + _all_here(function, here, tasks, costs, tell)
     pool = _pool(min(worker_count(workers), len(tasks)), warm)
     try:
-        return _on(pool, function, tasks, costs, tell)
+        return first + _on(pool, function, tasks, costs, tell)
     except KeyboardInterrupt:  # Ctrl-C: the tasks running are dropped, not waited for
         _terminate(pool)
         raise
@@ -279,18 +288,25 @@ def execute(
         pool.shutdown(cancel_futures=True)
 
 
-def runs_here(workers: int | None, tasks: int, cost: int) -> bool:
-    """Whether a job of `tasks` costing `cost` machine-steps runs in this process
-    rather than on a fresh pool: one worker, one task, or `workers` left None
-    and less than :data:`POOL_THRESHOLD` machine-steps (a pool would not pay
-    for its start). Tasks are deterministic: the results are the same either way.
+def starts_here(workers: int | None, cost: int) -> bool:
+    """Whether a job of `cost` machine-steps starts in this process rather than on a
+    fresh pool: `workers` left None and less than :data:`POOL_THRESHOLD`. Tasks are
+    deterministic: the results are the same wherever they run.
 
-    >>> runs_here(None, 8, 499_999), runs_here(None, 8, 500_000), runs_here(2, 8, 10)
+    >>> starts_here(None, 499_999), starts_here(None, 500_000), starts_here(2, 10)
     (True, False, False)
     """
-    if workers is None and cost < POOL_THRESHOLD:
-        return True
-    return worker_count(workers) == 1 or tasks <= 1
+    return workers is None and cost < POOL_THRESHOLD
+
+
+def _while_quick(function, here, tasks: Sequence, costs: Sequence[int], tell) -> list[dict]:
+    """The first tasks' results, run here in order until :data:`POOL_SECONDS` have gone."""
+    start, out = time.perf_counter(), []
+    for task, cost in zip(tasks, costs, strict=True):
+        if time.perf_counter() - start >= POOL_SECONDS:
+            break
+        out.append(_here(function, here, task, cost, tell))
+    return out
 
 
 def pool_context():
@@ -319,6 +335,12 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
     for process in list(processes.values()):
         with contextlib.suppress(OSError):
             process.terminate()
+
+
+def _all_here(function, here, tasks: Sequence, costs: Sequence[int], tell) -> list[dict]:
+    return [
+        _here(function, here, task, cost, tell) for task, cost in zip(tasks, costs, strict=True)
+    ]
 
 
 def _here(function, here, task, cost: int, tell: Callable[[int], None]) -> dict:
