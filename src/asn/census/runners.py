@@ -15,7 +15,9 @@ A local pool's workers start warm: :func:`execute` runs the job's warm-up
 which makes the batch's float-shortcut checks and GAUSS tables) here once,
 then forks the workers, which inherit it and the imports
 (:func:`pool_context`); where forking is not safe they start by the
-platform's default and each runs the warm-up once, at its start.
+platform's default and each runs the warm-up once, at its start. A small
+job left to choose its workers (under :data:`POOL_THRESHOLD` machine-steps)
+starts here and sends only what is left after :data:`POOL_SECONDS` to a pool.
 """
 
 from __future__ import annotations
