@@ -109,6 +109,10 @@ def _draws(rng: np.random.Generator, count: int, resamples: int) -> np.ndarray:
 CELLS = 1 << 16
 """Values a vectorised statistic holds at once (resamples times values a resample)."""
 
+MEAN_CELLS = 4
+"""How many times :data:`CELLS` the mean's fast path gathers at once (one pass over
+the states' sums, faster in larger blocks)."""
+
 
 def _estimates(data: np.ndarray, rows: np.ndarray, statistic: Statistic) -> np.ndarray:
     """`statistic` of each resample: the values of the states a row names.
@@ -152,7 +156,8 @@ def _middles(rows: np.ndarray, count: int, unit: np.ndarray, totals: np.ndarray)
     row's middle ranks searched in it past the rows before (as
     np.searchsorted(np.cumsum(weights), rank + 1) does a row at a time)."""
     kind = np.int32 if int(totals.sum()) < 2**31 else np.int64
-    passed = np.cumsum(_draw_counts(rows, count).astype(kind)[:, unit], axis=None, dtype=kind)
+    weights = np.take(_draw_counts(rows, count).astype(kind), unit, axis=1)
+    passed = np.cumsum(weights, axis=None, dtype=kind)
     before = np.cumsum(totals) - totals
     ranks = np.concatenate([before + (totals - 1) // 2, before + totals // 2]) + 1
     found = (
@@ -177,7 +182,7 @@ def _medians(data: np.ndarray, rows: np.ndarray) -> np.ndarray:
 def _means(data: np.ndarray, rows: np.ndarray) -> np.ndarray:
     sums = data.reshape(-1, data.shape[-1]).sum(axis=0)
     out = np.empty(len(rows))
-    for first, stop in _blocks(len(rows), rows.shape[-1]):
+    for first, stop in _blocks(len(rows), rows.shape[-1] // MEAN_CELLS):
         out[first:stop] = sums[rows[first:stop]].sum(axis=1) / data.size
     return out
 
