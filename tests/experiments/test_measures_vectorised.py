@@ -16,15 +16,17 @@ from support.measures_reference import (
     reference_over_placements,
 )
 
-pytestmark = pytest.mark.filterwarnings("ignore:invalid value:RuntimeWarning")  # inf - inf
+pytestmark = pytest.mark.filterwarnings("ignore::RuntimeWarning")  # inf - inf, 1e308 + 1e308
 
 
 def sample(kind: str, shape, seed: int) -> np.ndarray:
     """Values of one kind: few distinct integers (ties), normal floats, or with NaN,
-    -0.0 beside 0.0, or infinities among them."""
+    -0.0 beside 0.0, or infinities among them, or near the largest float."""
     rng = np.random.default_rng(seed)
     if kind == "ties":
         return rng.integers(0, 4, size=shape).astype(float)
+    if kind == "huge":  # v + v overflows: a median of one value is v, not (v + v) / 2
+        return rng.choice([1e308, -1e308, 1.5e308], size=shape)
     data = rng.standard_normal(shape) * 100
     flat = data.reshape(-1)
     if kind == "nan":
@@ -37,7 +39,7 @@ def sample(kind: str, shape, seed: int) -> np.ndarray:
     return data
 
 
-KINDS = ["ties", "normal", "nan", "zeros", "inf"]
+KINDS = ["ties", "normal", "nan", "zeros", "inf", "huge"]
 
 # (shape of the data: runs, states; resamples; CELLS): blocks of one resample, cut
 # mid-way and whole
