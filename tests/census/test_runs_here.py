@@ -92,3 +92,9 @@ def _spy(pool, seen):
         return pool(*args)
 
     return made
+
+
+@pytest.mark.parametrize("tasks, here", [(1, True), (2, False)])
+def test_one_task_runs_here_whatever_it_costs_and_two_share_the_pool(tasks, here):
+    results = runners.execute(_pid, [0.0] * tasks, [10 * T] * tasks, workers=2)
+    assert [r["pid"] == os.getpid() for r in results] == [here] * tasks
