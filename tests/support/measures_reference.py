@@ -1,7 +1,8 @@
 """The resampled statistics as asn.experiments.measures computed them one resample at a
 time, before they were taken a block of resamples at once: the reference the vectorised
 ones are held equal to, float for float. Each takes what the module's function of the
-same name without `reference_` takes and returns its estimates, one per resample."""
+same name without `reference_` takes and returns what it returned (the estimates, one
+per resample; block_rows' indices)."""
 
 import numpy as np
 
