@@ -516,8 +516,9 @@ def test_run_refuses_a_schedule_that_is_not_positive(episodes, episode_steps):
 
 def test_the_least_schedule_runs(monkeypatch):
     monkeypatch.setattr(layers, "FROZEN_STEPS", 1)
-    document = layers.run(2, episodes=1, episode_steps=1, workers=1)
+    document = layers.run(2, episodes=1, episode_steps=1, control_episodes=1, workers=1)
     assert (document["episodes"], document["episode_steps"], document["states"]) == (1, 1, 2)
+    assert document["control"]["episodes"] == 1
     assert [len(row["reached_by_episode"]) for row in document["rows"]] == [1] * 11
 
 
@@ -537,9 +538,12 @@ def test_progress_counts_every_machine_step(monkeypatch):
 
 
 def test_the_rows_are_each_network_on_every_state(monkeypatch):
-    """Chunks of 2 of 3 states: each row is that network's run of all three."""
+    """Chunks of 2 of 3 states: each row is that network's run of all three.
+
+    The control and the rows beside it run too (their tasks follow the
+    networks'), on 2 episodes of their own: the rows read only the networks'."""
     monkeypatch.setattr(layers, "FROZEN_STEPS", 12)
-    document = layers.run(3, episodes=2, episode_steps=20, chunk=2, workers=1)
+    document = layers.run(3, episodes=2, episode_steps=20, control_episodes=2, chunk=2, workers=1)
     rnds = layers.states(3)
     for row, name in zip(document["rows"], layers.NETWORKS, strict=True):
         alone = layers.run_network(rnds, name, episodes=2, episode_steps=20)
