@@ -12,7 +12,7 @@ from asn import Machine
 from asn.shell.repl import Output, make_session, repl, toolbar_text
 from asn.words.vocabulary import AsnForth as Forth
 from support.appendix import OCR_DAMAGE
-from support.pty import exit_status, pty_expect
+from support.pty import PROMPT_READS, exit_status, pty_expect
 
 # The report's system had R = 13 before INIT, from earlier work (READING.md);
 # a fresh `asn` has R = 0, so the piped session sets it first.
@@ -297,10 +297,10 @@ def test_file_then_interactive_with_dash_i(tmp_path):
     try:
         pty_expect(fd, "OK : TRIPLE 3 * ;")
         os.write(fd, b"14 TRIPLE .\r")
-        pty_expect(fd, "42")
+        pty_expect(fd, "42", then=PROMPT_READS)  # the next prompt is up
         status = None
-        # Ctrl-D typed while the line still runs is not seen by the prompt:
-        # type it again until the shell leaves.
+        # Ctrl-D typed while the line still runs is not seen by the prompt
+        # (the terminal is cooked): type it again until the shell leaves.
         for _ in range(10):
             os.write(fd, b"\x04")
             try:

@@ -18,7 +18,7 @@ from asn import Machine
 from asn.core.plant import CartesianManipulator, PlantError
 from asn.shell.repl import Output, run_lines
 from asn.words.vocabulary import AsnForth
-from support.pty import exit_status, pty_expect
+from support.pty import PROMPT_LEFT, exit_status, pty_expect
 
 DOUBLING = [": A0 1 DROP ;"] + [f": A{k} A{k - 1} A{k - 1} ;" for k in range(1, 28)]
 
@@ -273,7 +273,8 @@ def test_ctrl_c_at_the_repl_stops_the_word_and_not_the_next_line():
         os.write(fd, b"333 3 * .\r")
         pty_expect(fd, "999")
         os.write(fd, b"A27\r")
-        time.sleep(1.0)
+        pty_expect(fd, PROMPT_LEFT)
+        time.sleep(0.2)
         # A Ctrl-C typed before the line has left the prompt only clears the
         # prompt: send it again until one reaches the running word, which must
         # then stop within the window.
