@@ -53,8 +53,11 @@ POOL = """
 import time
 from asn.census.runners import execute
 
+def told(done, total):
+    print("done", done, flush=True)
+
 try:
-    execute(time.sleep, [60, 0.01, 0.01], [1] * 3, workers=2)
+    execute(time.sleep, [60, 0.01, 0.01], [1] * 3, workers=2, progress=told)
 except KeyboardInterrupt:
     print("interrupted", flush=True)
     time.sleep(0.5)  # what the workers would print, printed by now
@@ -72,7 +75,8 @@ def test_a_real_ctrl_c_reaches_the_parent_only_and_no_worker_prints_a_traceback(
         text=True,
         start_new_session=True,  # its own process group, as a terminal's job
     )
-    time.sleep(4)  # the pool started, a worker idle, one on its 60 s task
+    # the short tasks done: the pool started, a worker idle, one on its 60 s task
+    assert [child.stdout.readline() for _ in range(2)] == ["done 1\n", "done 2\n"]
     os.killpg(child.pid, signal.SIGINT)  # Ctrl-C: the whole group
     out, err = child.communicate(timeout=30)
     assert out == "interrupted\n"
