@@ -155,60 +155,72 @@ COMMANDS = {
 }
 
 
-@pytest.fixture(autouse=True)
-def short_sessions(request, monkeypatch):
+def _shorten(patch):
     """The commands' tests run a short session (the library's are full)."""
-    if (
-        "command" not in request.node.name
-        and "executor" not in request.node.name
-        and "json" not in request.node.name
-    ):
-        return
     for module in (actuator, arithmetic):
-        monkeypatch.setattr(module, "SESSION", Session(learn_steps=(20, 40), frozen_steps=10))
-        monkeypatch.setattr(module, "CURVE_EVERY", 10)
-    monkeypatch.setattr(
-        representation, "SESSION", Session(learn_steps=(10, 20, 40), frozen_steps=10)
-    )
-    monkeypatch.setattr(representation, "CURVE_EVERY", 10)
+        patch.setattr(module, "SESSION", Session(learn_steps=(20, 40), frozen_steps=10))
+        patch.setattr(module, "CURVE_EVERY", 10)
+    patch.setattr(representation, "SESSION", Session(learn_steps=(10, 20, 40), frozen_steps=10))
+    patch.setattr(representation, "CURVE_EVERY", 10)
 
 
-def _run(name, extra, capsys):
-    status = experiment_main(
-        [name, "--count", "3", "--workers", "1", "--no-progress", *COMMANDS[name][0], *extra]
-    )
-    out, err = capsys.readouterr()
-    return status, out, err
+def _quiet(name, extra):
+    """The command on 3 states, one worker: (status, stdout, stderr)."""
+    import contextlib
+    import io
+
+    argv = [name, "--count", "3", "--workers", "1", "--no-progress", *COMMANDS[name][0], *extra]
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = experiment_main(argv)
+    return status, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture(scope="module")
+def command_runs(tmp_path_factory):
+    """Each command's runs, once per module: plain; again with --json FILE (the
+    rerun: its table, then the line for the file, written over an old one);
+    and with --json alone (the document on stdout)."""
+    done = {}
+
+    def runs(name):
+        if name not in done:
+            path = tmp_path_factory.mktemp(name) / "out.json"
+            path.write_text("old")
+            with pytest.MonkeyPatch.context() as patch:
+                _shorten(patch)
+                done[name] = (_quiet(name, []), _quiet(name, ["--json", str(path)]), path)
+                done[name] += (_quiet(name, ["--json"]),)
+        return done[name]
+
+    return runs
 
 
 @pytest.mark.parametrize("name", COMMANDS)
-def test_each_command_prints_its_table_and_a_rerun_agrees(name, capsys):
-    status, first, err = _run(name, [], capsys)
-    assert status == 0 and err == ""
+def test_each_command_prints_its_table_and_a_rerun_agrees(name, command_runs):
+    (status, first, err), (again, told, err_again), path, _ = command_runs(name)
+    assert status == again == 0 and err == err_again == ""
     lines = first.splitlines()
     rows = COMMANDS[name][1]
     assert len(lines) >= rows  # a title, a header and a line per row at least
     assert max(len(line) for line in lines) <= 80
     assert "3 RND states" in lines[0]
-    status, again, _ = _run(name, [], capsys)
-    assert again == first
+    assert told == first + f"wrote {path}\n"  # the rerun's table, then the file's line
 
 
 @pytest.mark.parametrize("name", COMMANDS)
-def test_json_is_written_whole_and_alone(name, tmp_path, capsys):
-    path = tmp_path / "out.json"
-    path.write_text("old")
-    status, out, _ = _run(name, ["--json", str(path)], capsys)
-    assert status == 0
+def test_json_is_written_whole_and_alone(name, command_runs):
+    _, (status, _, _), path, (alone, stdout_json, err) = command_runs(name)
+    assert status == alone == 0 and err == ""
     document = json.loads(path.read_text())
     assert document["experiment"] == name and document["states"] == 3
-    assert [p.name for p in tmp_path.iterdir()] == ["out.json"]  # no temporary left
-    status, stdout_json, _ = _run(name, ["--json"], capsys)
+    assert [p.name for p in path.parent.iterdir()] == ["out.json"]  # no temporary left
     assert json.loads(stdout_json) == document
 
 
-def test_the_executor_does_not_change_the_figures(capsys):
-    _, one, _ = _run("actuator", [], capsys)
+def test_the_executor_does_not_change_the_figures(command_runs, monkeypatch, capsys):
+    (_, one, _), *_ = command_runs("actuator")
+    _shorten(monkeypatch)
     experiment_main(["actuator", "--count", "3", "--workers", "2", "--chunk", "1", "--no-progress"])
     assert capsys.readouterr().out == one
 
