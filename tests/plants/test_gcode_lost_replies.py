@@ -67,7 +67,10 @@ def test_a_spoiled_reply_stops_the_driver_and_a_retry_stays_in_the_box(firmware,
         for retry in (lambda: arm.move_to(90, 0, 0), lambda: arm.act((1, 0, 0)), arm.sense):
             with pytest.raises(PlantError, match="stopped after a fault: check the machine"):
                 retry()
-        time.sleep(0.8)  # a late reply comes, and is read by nobody
+        # a late reply comes (0.3 s after it is due), and is read by nobody;
+        # and the sim has had time to take in whatever a retry might have sent
+        late = float(fault.partition(":")[2]) if fault.startswith("late:") else 0.0
+        time.sleep(max(0.3, started + late + 0.3 - time.monotonic()))
         assert len(sim.moves_sent()) == moves
         assert _inside(sim.motion.target()) and _inside(sim.motion.now())
         arm.close()
