@@ -68,8 +68,28 @@ def test_the_command_prints_one_row_per_condition_and_a_rerun_agrees(capsys):
     assert capsys.readouterr().out == first
 
 
-def test_both_arithmetics_print_two_tables_in_80_columns(capsys):
-    status, out, _ = _run([], capsys)
+@pytest.fixture(scope="module")
+def both(tmp_path_factory):
+    """The command in both arithmetics once, with --json: its table (then the
+    file's line), and the document."""
+    import contextlib
+    import io
+
+    path = tmp_path_factory.mktemp("critic") / "critic.json"
+    argv = ["critic", "--count", "3", "--workers", "1", "--no-progress", "--json", str(path)]
+    out, err = io.StringIO(), io.StringIO()
+    with pytest.MonkeyPatch.context() as patch, contextlib.redirect_stdout(out):
+        patch.setattr(critic, "SESSION", SHORT)
+        patch.setattr(critic, "CURVE_EVERY", 10)
+        with contextlib.redirect_stderr(err):
+            status = experiment_main(argv)
+    told = out.getvalue()
+    assert told.endswith(f"\nwrote {path}\n") and err.getvalue() == ""
+    return status, told.removesuffix(f"wrote {path}\n"), path
+
+
+def test_both_arithmetics_print_two_tables_in_80_columns(both, capsys):
+    status, out, _ = both
     titles = [line for line in out.splitlines() if line.startswith("infrequent")]
     assert status == 0 and [t.rsplit(", ", 1)[1] for t in titles] == ["fixed", "float"]
     assert max(map(len, out.splitlines())) <= 80
@@ -78,9 +98,8 @@ def test_both_arithmetics_print_two_tables_in_80_columns(capsys):
     assert "d@20" in wide and "stopped" in wide
 
 
-def test_the_json_holds_rows_intervals_tests_and_the_bound(tmp_path, capsys):
-    path = tmp_path / "critic.json"
-    status, _, _ = _run(["--json", str(path)], capsys)
+def test_the_json_holds_rows_intervals_tests_and_the_bound(both):
+    status, _, path = both
     document = json.loads(path.read_text())
     assert status == 0 and document["experiment"] == "critic" and document["states"] == 3
     names = list(critic.CONDITIONS)
