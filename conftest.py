@@ -8,6 +8,8 @@ collection, since importing them needs the extra.
 
 import importlib.util
 
+import pytest
+
 NEEDS = {
     "gymnasium": ["src/asn/gym"],
 }
@@ -19,3 +21,17 @@ collect_ignore = [
     if importlib.util.find_spec(package) is None
     for path in paths
 ]
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_cmdline_main(config):
+    """`-n N` without `--dist`: pytest-xdist's work stealing, not its default `load`.
+
+    `load` hands each worker a run of consecutive tests to begin with (six of
+    the 48 slow ones: the four quarters of the census mirror and the two
+    whole-census tests all to one worker); with work stealing an idle worker
+    takes half of what another has left. A `--dist` given is kept.
+    """
+    option = config.option
+    if getattr(option, "numprocesses", None) and option.dist == "no" and not option.distload:
+        option.dist = "worksteal"
