@@ -3,7 +3,8 @@
 `pip install -e '.[test]'` installs no extra, and `python3 -m pytest` must
 still collect and pass; the tests that need an extra skip themselves
 (pytest.importorskip), and the modules here are left out of the doctest
-collection, since importing them needs the extra.
+collection, since importing them needs the extra. And `-n N` spreads the
+tests by work stealing (pytest_cmdline_main below).
 """
 
 import importlib.util
