@@ -9,7 +9,7 @@ import pytest
 import asn.batch
 from asn.batch import Batch
 from asn.batch import compiled as batch_compiled
-from asn.batch.general import FixedLane, FloatLane, HiddenLane
+from asn.batch.general import FixedLane, FloatHiddenLane, FloatLane, HiddenLane
 from asn.core.config import Config
 from support.compiled_general import ISAS, RECORD, assert_equal, batch_maker, built
 from support.general_lanes import assert_same, batch, machines, random_run, run_both
@@ -150,14 +150,20 @@ COVERS = [
     ({"evaluation": "every", "eval_every": 4}, True),
     ({"evaluation": "goal", "goal_radius": 9, "step_cost": 2}, True),
     ({"boxes": 7, "tilings": 2, "tiles": 3, "delay": 4}, True),  # sizes nothing covered reads
-    ({"encoder": "boxes"}, False),
-    ({"encoder": "tiles"}, False),
-    ({"hidden": 2}, False),
-    ({"obstacle": ((20, 30), (-40, 40), (-5, 5))}, False),
+    ({"encoder": "boxes"}, True),
+    ({"encoder": "tiles", "arithmetic": "float"}, True),
+    ({"encoder": "box-table"}, True),
+    ({"encoder": "box-table", "arithmetic": "float"}, False),  # its float form stays numpy's
+    ({"hidden": 2}, True),
+    ({"hidden": 32, "arithmetic": "float", "critic": True}, True),
+    ({"obstacle": ((20, 30), (-40, 40), (-5, 5))}, True),
+    ({"critic": True, "beta": 7, "gamma": 99, "critic_trace": 0}, True),
     ({"trace": 90}, False),
-    ({"critic": True}, False),
+    ({"trace": 90, "hidden": 2}, False),
     ({"evaluation": "delayed"}, False),
+    ({"evaluation": "delayed", "critic": True}, False),
     ({"evaluation": "every", "critic": True, "critic_kind": "payoff"}, False),
+    ({"encoder": "boxes", "noise": "independent", "arithmetic": "float"}, False),
 ]
 
 
@@ -179,9 +185,12 @@ def test_an_option_the_predicate_does_not_know_is_not_covered(monkeypatch):
     [
         ({"joints": 2}, FixedLane, True),
         ({"arithmetic": "float"}, FloatLane, True),
-        ({"encoder": "boxes"}, FixedLane, False),
+        ({"encoder": "boxes"}, FixedLane, True),
         ({"arithmetic": "float", "trace": 50}, FloatLane, False),
-        ({"hidden": 2}, HiddenLane, False),
+        ({"hidden": 2}, HiddenLane, True),
+        ({"hidden": 2, "trace": 10}, HiddenLane, False),
+        ({"hidden": 2, "arithmetic": "float"}, FloatHiddenLane, True),
+        ({"encoder": "box-table", "arithmetic": "float"}, FloatLane, False),
     ],
 )
 def test_a_chunk_runs_compiled_as_the_predicate_says(options, lane, compiled):
@@ -215,7 +224,7 @@ def test_the_engine_names_the_widest_isa_or_the_one_asked_for(monkeypatch):
 
 @built
 def test_the_step_refuses_an_uncovered_lane_and_wrong_arrays():
-    b = Batch([1, 2, 3], (10, 10, 10), encoder="boxes")
+    b = Batch([1, 2, 3], (10, 10, 10), trace=20)
     with pytest.raises(ValueError, match="does not cover"):
         batch_compiled.step(b.engine(b, 0, 3), 1)
     b = Batch([1, 2, 3], (10, 10), joints=2)
@@ -266,9 +275,11 @@ def test_without_the_extension_the_engine_is_numpy(monkeypatch):
     [
         {"goal_inputs": True, "actuator": "acceleration"},  # compiled where built
         {"evaluation": "goal", "actuator": "variable", "joints": 2},  # compiled where built
-        {"hidden": 2},  # numpy: the hidden lane makes its own scratch
-        {"encoder": "boxes", "goal_inputs": True},  # numpy: the lane's scratch on first use
-        {"trace": 60, "evaluation": "every", "eval_every": 3},
+        {"hidden": 2},  # compiled where built
+        {"encoder": "boxes", "goal_inputs": True},  # compiled where built
+        {"trace": 60, "evaluation": "every", "eval_every": 3},  # numpy
+        {"encoder": "tiles", "trace": 10},  # numpy: the lane's scratch on first use
+        {"hidden": 3, "critic": True, "obstacle": ((-5, 5), (-40, 40), (-40, 40))},
     ],
     ids=_name,
 )

@@ -15,6 +15,11 @@ BUILT = importlib.util.find_spec("asn.batch._general") is not None
 ISAS = list(importlib.import_module("asn.batch._general").isas()) if BUILT else []
 built = pytest.mark.skipif(not BUILT, reason="the compiled general step is not built here")
 RECORD = ("position", "payoff", "reinforcement", "distance2")
+ARRAYS = (
+    *("w", "x", "s", "y", "pos", "vel", "p", "pold", "r"),
+    *("hw", "hx", "hs", "hy", "critic_v", "critic_xbar", "trace_e", "trace_he", "delay_queue"),
+)
+"""The batch's own arrays (Batch.array), the hidden layer's and the learning ones too."""
 STATE = (
     *("position", "velocity", "goal", "weights", "x", "s", "y", "rnd"),
     *("payoff", "old_payoff", "reinforcement", "c", "std", "stepsize"),
@@ -53,7 +58,7 @@ def assert_equal(make, steps, every=0, record=RECORD, calls=1) -> Batch:
         got, got_out = run("c", isa, make, steps, every, record, calls)
         for name in STATE:
             assert same(getattr(got, name), getattr(want, name)), (isa, name)
-        for name in ("w", "x", "s", "y", "pos", "vel", "p", "pold", "r"):
+        for name in ARRAYS:
             assert same(got.array(name), want.array(name)), (isa, name)
         assert got.nsteps == want.nsteps
         for w, g in zip(want_out, got_out, strict=True):
@@ -65,7 +70,7 @@ def assert_equal(make, steps, every=0, record=RECORD, calls=1) -> Batch:
     return want
 
 
-def batch_maker(options, n, seed, chunk=4096, spread=120, nsteps=0):
+def batch_maker(options, n, seed, chunk=4096, spread=120, nsteps=0, wide=False):
     """make() for a batch of `options`: n machines, random RND, start, goal, C, STD, STEPSIZE."""
     joints = options.get("joints", 3)
 

@@ -25,6 +25,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -42,38 +43,64 @@
 
 typedef int16_t cell;
 
-enum { BLOCK = 256, MAX_JOINTS = 8 };
+enum { BLOCK = 256, MAX_JOINTS = 8, MAX_HIDDEN = 32 };
 enum { INCREMENT, VARIABLE, VELOCITY, ACCELERATION };
 enum { EVERY_STEP, EVERY_K, AT_GOAL };
-enum { RANGE = 100, GOAL_PAYOFF = 100, FAILURE_PAYOFF = -100 };
+enum { RAMPS, TILES, BOX_TABLE };
+enum { RANGE = 100, GOAL_PAYOFF = 100, FAILURE_PAYOFF = -100, ON = 100 };
+enum { TABLE_BOX = 10, TABLE_SIDE = 22 };
 
-/* The configuration and the call, as asn.batch.compiled passes them. */
+/* The configuration and the call, as asn.batch.compiled passes them: `inputs`
+   the encoded inputs X (the hidden layer's with `hidden`), `position_inputs`
+   the position's part of them; the encoder (boxes are one tiling); the
+   obstacle's box, lo and hi per joint, with `obstacle`; the ACE's beta,
+   gamma and lambda in hundredths with `critic`. */
 typedef struct {
     int64_t joints, inputs, k, n, every, lo, total, start;
     int64_t actuator, max_step, speed_limit, goal_inputs, evaluation, eval_every;
     int64_t goal_radius, step_cost;
+    int64_t encoder, position_inputs, tilings, tiles, hidden, obstacle;
+    int64_t critic, beta, gamma, lambda;
+    int64_t box[2 * MAX_JOINTS];
 } params_t;
-enum { N_PARAMS = 16 };
+enum { N_PARAMS = 26 + 2 * MAX_JOINTS };
+_Static_assert(sizeof(params_t) == N_PARAMS * sizeof(int64_t), "params_t is int64s");
 
 /* The chunk's arrays, rows of k machines (cells int16 or float64, as the
    lane holds them); RND int64; C, STD, STEPSIZE and the goal cells in both;
-   the recording's arrays (rows, total, joints) and (rows, total), or NULL. */
+   the hidden layer's and the critic's (NULL where unused); the recording's
+   arrays (rows, total, joints) and (rows, total), or NULL. */
 typedef struct {
     void *pos, *vel, *w, *x, *s, *y, *p, *pold, *r;
     cell *goal, *c, *std, *step;
     int64_t *rnd;
+    void *hw, *hx, *hs, *hy, *cv, *cxbar;
     void *rec_pos, *rec_p, *rec_r;
     double *rec_d2;
 } arrays_t;
-enum { N_ADDRESSES = 18 };
+enum { N_ADDRESSES = 24 };
 
-/* A block's scratch: the activations S + GAUSS and RND, per cell. */
+/* A block's scratch: the activations S + GAUSS, RND, the positions before
+   ACT (the obstacle's), sums; `next` the critic's inputs of the position
+   ACT has left (rows of `width` machines), allocated by the call. */
 typedef struct {
     cell q[MAX_JOINTS][BLOCK];
     double a[MAX_JOINTS][BLOCK];
-    int32_t sum[BLOCK];
+    cell start_cell[MAX_JOINTS][BLOCK];
+    double start_float[MAX_JOINTS][BLOCK];
+    double goal_float[MAX_JOINTS][BLOCK];
+    int32_t sum[BLOCK], sum2[BLOCK], index[BLOCK];
+    double dsum[BLOCK], dsum2[BLOCK];
     uint16_t rnd[BLOCK];
+    void *next;
+    int64_t width;
 } scratch_t;
+
+/* Where an encoder writes: row i of X at base + i * stride + offset. */
+typedef struct {
+    void *base;
+    int64_t stride, offset;
+} view_t;
 
 #define CLAMP(v) ((v) < 0 ? 0 : (v) > 100 ? 100 : (v)) /* block 313's CLAMP */
 
@@ -88,6 +115,19 @@ static INLINE cell clip_cell(cell v, cell lo, cell hi)
 {
     cell t = v < lo ? lo : v;
     return t > hi ? hi : t;
+}
+
+static INLINE int64_t clip_int(int64_t v, int64_t lo, int64_t hi)
+{
+    int64_t t = v < lo ? lo : v;
+    return t > hi ? hi : t;
+}
+
+/* Python's // on integers: the quotient floored (d > 0). */
+static INLINE int64_t floor_div(int64_t a, int64_t d)
+{
+    int64_t q = a / d;
+    return (a % d != 0 && a < 0) ? q - 1 : q;
 }
 
 /* DIST (eight `100 CHOOSE`, each after a RANDOM), RND moved. */
@@ -111,10 +151,24 @@ static INLINE int reads(const params_t *pr, int64_t t)
 }
 
 #define ROW(type, base, row) ((type *)(base) + (size_t)(row) * (size_t)k + m0)
+#define VROW(type, v, row) ((type *)(v).base + (size_t)(row) * (size_t)(v).stride + (v).offset)
+
+static INLINE int has_velocity(const params_t *pr)
+{
+    return pr->actuator == VELOCITY || pr->actuator == ACCELERATION;
+}
+
+/* The rows of the box table of `joints` joints (asn.core.encoders). */
+static INLINE int64_t table_rows(int64_t joints)
+{
+    int64_t boxes = 1;
+    for (int64_t i = 0; i < joints; i++) boxes *= TABLE_SIDE;
+    return joints * ((boxes + joints - 1) / joints);
+}
 
 /* -- fixed point ---------------------------------------------------------------- */
 
-/* SENSE's two ramps of the cells `from` into rows 2i, 2i+1 of x:
+/* SENSE's two ramps of the cells `from` into x0, x1:
    `p -100 75 star-slash 25 + CLAMP`, `p 100 75 star-slash 25 + CLAMP`
    (q in float32, exact: see asn.cells._step1982). */
 static INLINE void fixed_ramps(cell *restrict x0, cell *restrict x1, const cell *restrict p,
@@ -128,29 +182,68 @@ static INLINE void fixed_ramps(cell *restrict x0, cell *restrict x1, const cell 
     }
 }
 
-static INLINE void fixed_goal_inputs(const params_t *pr, const arrays_t *ar, int64_t m0, int len)
+/* The position encoder's inputs of the cells of each joint (`from`, rows
+   of stride k) into rows row0.. of `to`: the ramps; tiles (CMAC, boxes one
+   tiling: the tile ((p + 100) n T - 200 t) // (200 T) held in 0..n-1 on,
+   100 // T); or the box table (one input of 1.00 per conjunctive box). */
+static INLINE void fixed_code(const params_t *pr, scratch_t *restrict sc, view_t to, int64_t row0,
+                              const cell *from, int64_t m0, int len)
 {
     int64_t k = pr->k, J = pr->joints;
-    for (int64_t i = 0; i < J; i++)
-        fixed_ramps(ROW(cell, ar->x, 2 * J + 2 * i), ROW(cell, ar->x, 2 * J + 2 * i + 1),
-                    ROW(cell, ar->goal, i), len);
+    int32_t *restrict index = sc->index;
+    if (pr->encoder == RAMPS) {
+        for (int64_t i = 0; i < J; i++)
+            fixed_ramps(VROW(cell, to, row0 + 2 * i), VROW(cell, to, row0 + 2 * i + 1),
+                        ROW(cell, from, i), len);
+    } else if (pr->encoder == TILES) {
+        int64_t T = pr->tilings, n = pr->tiles;
+        cell on = (cell)(ON / T);
+        for (int64_t i = 0; i < J; i++) {
+            const cell *restrict p = ROW(cell, from, i);
+            for (int64_t t = 0; t < T; t++) {
+                for (int m = 0; m < len; m++) {
+                    int64_t at = ((int64_t)p[m] + RANGE) * (n * T) - 2 * RANGE * t;
+                    index[m] = (int32_t)clip_int(floor_div(at, 2 * RANGE * T), 0, n - 1);
+                }
+                for (int64_t slot = 0; slot < n; slot++) {
+                    cell *restrict x = VROW(cell, to, row0 + (i * T + t) * n + slot);
+                    for (int m = 0; m < len; m++) x[m] = index[m] == slot ? on : 0;
+                }
+            }
+        }
+    } else { /* BOX_TABLE */
+        for (int m = 0; m < len; m++) index[m] = 0;
+        for (int64_t i = 0; i < J; i++) {
+            const cell *restrict p = ROW(cell, from, i);
+            for (int m = 0; m < len; m++) {
+                int64_t b = floor_div((int64_t)p[m] + RANGE + TABLE_BOX / 2, TABLE_BOX);
+                index[m] = index[m] * TABLE_SIDE + (int32_t)clip_int(b, 0, TABLE_SIDE - 1);
+            }
+        }
+        int64_t rows = table_rows(J);
+        for (int64_t slot = 0; slot < rows; slot++) {
+            cell *restrict x = VROW(cell, to, row0 + slot);
+            for (int m = 0; m < len; m++) x[m] = index[m] == slot ? ON : 0;
+        }
+    }
 }
 
-static INLINE void fixed_sense(const params_t *pr, const arrays_t *ar, int64_t m0, int len)
+/* SENSE: X of the position, the goal (goal inputs) and the velocity ramps
+   `v -+50 L star-slash 50 + CLAMP` (the quotient in float64 is exact: the
+   product is, and the quotient, under 2^21, is at least 1/L from the next
+   integer past its truncation, more than a float64 step there). */
+static INLINE void fixed_sense(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                               view_t to, int64_t m0, int len)
 {
-    int64_t k = pr->k, J = pr->joints;
-    for (int64_t i = 0; i < J; i++)
-        fixed_ramps(ROW(cell, ar->x, 2 * i), ROW(cell, ar->x, 2 * i + 1), ROW(cell, ar->pos, i),
-                    len);
-    if (pr->actuator != VELOCITY && pr->actuator != ACCELERATION) return;
-    int64_t at = (pr->goal_inputs ? 4 : 2) * J;
+    int64_t k = pr->k, J = pr->joints, P = pr->position_inputs;
+    fixed_code(pr, sc, to, 0, ar->pos, m0, len);
+    if (pr->goal_inputs) fixed_code(pr, sc, to, P, ar->goal, m0, len);
+    if (!has_velocity(pr)) return;
+    int64_t at = pr->goal_inputs ? 2 * P : P;
     double limit = (double)pr->speed_limit;
-    /* `v -+50 L star-slash 50 + CLAMP`; the quotient in float64 is exact: the
-       product is, and the quotient (under 2^21) is at least 1/L from the next
-       integer past its truncation, more than a float64 step there */
     for (int64_t i = 0; i < J; i++) {
-        cell *restrict x0 = ROW(cell, ar->x, at + 2 * i);
-        cell *restrict x1 = ROW(cell, ar->x, at + 2 * i + 1);
+        cell *restrict x0 = VROW(cell, to, at + 2 * i);
+        cell *restrict x1 = VROW(cell, to, at + 2 * i + 1);
         const cell *restrict v = ROW(cell, ar->vel, i);
         for (int m = 0; m < len; m++) {
             cell q = (cell)(int32_t)((double)v[m] * 50.0 / limit);
@@ -161,23 +254,25 @@ static INLINE void fixed_sense(const params_t *pr, const arrays_t *ar, int64_t m
     }
 }
 
-/* CALC-ACT: S_j = the wrapped sum of `W X 100 star-slash` (float32, exact for
-   inputs 0..100), GAUSS, the activation q = S + GAUSS and Y's sign. */
-static INLINE void fixed_calc_act(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
-                                  int64_t m0, int len)
+/* One layer's CALC-ACT: S_j = the wrapped sum of `W X 100 star-slash` over its
+   N inputs (float32, exact for inputs 0..100 and -+1.00), GAUSS, the
+   activation S + GAUSS (into q where given) and Y = its sign times `scale`. */
+static INLINE void fixed_layer(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                               const cell *w_base, const cell *x_base, cell *s_base, cell *y_base,
+                               int64_t rows, int64_t N, cell scale, int keep, int64_t m0, int len)
 {
-    int64_t k = pr->k, J = pr->joints, N = pr->inputs;
+    int64_t k = pr->k;
     const cell *restrict std = ROW(cell, ar->std, 0);
-    for (int64_t j = 0; j < J; j++) {
+    for (int64_t j = 0; j < rows; j++) {
         int32_t *restrict sum = sc->sum;
         for (int m = 0; m < len; m++) sum[m] = 0;
         for (int64_t i = 0; i < N; i++) {
-            const cell *restrict w = ROW(cell, ar->w, j * N + i), *restrict x = ROW(cell, ar->x, i);
+            const cell *restrict w = ROW(cell, w_base, j * N + i);
+            const cell *restrict x = ROW(cell, x_base, i);
             for (int m = 0; m < len; m++)
                 sum[m] += (int32_t)((float)w[m] * (float)x[m] / 100.0f);
         }
-        cell *restrict s = ROW(cell, ar->s, j), *restrict sg = ROW(cell, ar->y, j);
-        cell *restrict q = sc->q[j];
+        cell *restrict s = ROW(cell, s_base, j), *restrict sg = ROW(cell, y_base, j);
         uint16_t *restrict rnd = sc->rnd;
         for (int m = 0; m < len; m++) {
             s[m] = (cell)sum[m];
@@ -185,10 +280,23 @@ static INLINE void fixed_calc_act(const params_t *pr, const arrays_t *ar, scratc
             cell spread = (cell)(int32_t)((float)(cell)(dist - 400) * 122.0f / 100.0f);
             cell noise = (cell)(int32_t)((float)spread * (float)std[m] / 100.0f); /* GAUSS */
             cell a = (cell)(s[m] + noise);
-            q[m] = a;
-            sg[m] = (cell)((a > 0) - (a < 0)); /* Y / 1.00 */
+            if (keep) sc->q[j][m] = a;
+            sg[m] = (cell)(((a > 0) - (a < 0)) * scale);
         }
     }
+}
+
+/* CALC-ACT: the hidden elements (their Y, -+1.00, the output layer's X), then
+   the output cells, whose Y is kept as its sign. */
+static INLINE void fixed_calc_act(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                                  int64_t m0, int len)
+{
+    int64_t k = pr->k, J = pr->joints, H = pr->hidden;
+    if (H) {
+        fixed_layer(pr, ar, sc, ar->hw, ar->hx, ar->hs, ar->hy, H, pr->inputs, ON, 0, m0, len);
+        for (int64_t h = 0; h < H; h++) memcpy(ROW(cell, ar->x, h), ROW(cell, ar->hy, h), 2 * len);
+    }
+    fixed_layer(pr, ar, sc, ar->w, ar->x, ar->s, ar->y, J, H ? H : pr->inputs, 1, 1, m0, len);
 }
 
 /* ACT in the actuator's mode: the drive `Y 1 YEXP 0 0 *E STEPSIZE *` or
@@ -229,11 +337,106 @@ static INLINE void fixed_act(const params_t *pr, const arrays_t *ar, const scrat
     }
 }
 
-/* EVAL, REINF by the schedule, UPDATE-WS and TRACES. */
-static INLINE void fixed_learn(const params_t *pr, const arrays_t *ar, int64_t m0, int len,
-                               int reading)
+/* The obstacle (asn.core.actuators.block), joint by joint: joint i goes to
+   its new place unless the arm, the joints before it moved (or stopped) and
+   those after it still at the start, would be inside the box (bounds
+   included); a joint so stopped stays, with velocity 0. */
+#define BLOCK_BODY(type, start, pos_row, vel_row)                                           \
+    for (int m = 0; m < len; m++) {                                                          \
+        type now[MAX_JOINTS];                                                                \
+        for (int64_t i = 0; i < J; i++) now[i] = start[i][m];                               \
+        for (int64_t i = 0; i < J; i++) {                                                    \
+            int inside = 1;                                                                  \
+            for (int64_t j = 0; j < J; j++) {                                                \
+                type value = j == i ? pos_row(i)[m] : now[j];                                \
+                inside &= ((type)pr->box[2 * j] <= value) & (value <= (type)pr->box[2 * j + 1]); \
+            }                                                                                \
+            if (inside)                                                                      \
+                vel_row(i)[m] = 0;                                                           \
+            else                                                                             \
+                now[i] = pos_row(i)[m];                                                      \
+        }                                                                                    \
+        for (int64_t i = 0; i < J; i++) pos_row(i)[m] = now[i];                             \
+    }
+
+static INLINE void fixed_obstacle(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                                  int64_t m0, int len)
 {
-    int64_t k = pr->k, J = pr->joints, N = pr->inputs;
+    int64_t k = pr->k, J = pr->joints;
+#define FIXED_POS(i) ROW(cell, ar->pos, i)
+#define FIXED_VEL(i) ROW(cell, ar->vel, i)
+    BLOCK_BODY(cell, sc->start_cell, FIXED_POS, FIXED_VEL)
+}
+
+/* UPDATE-WS of one layer: w_ji += ((x_i y_j 100 star-slash) R *) C 10000 star-slash,
+   that is the update of u = x_i R * or of -u by Y's sign (the cell -32768 is
+   its own negative). */
+static INLINE void fixed_update(const params_t *pr, const arrays_t *ar, cell *w_base,
+                                const cell *x_base, const cell *y_base, int64_t rows, int64_t N,
+                                int64_t m0, int len)
+{
+    int64_t k = pr->k;
+    const cell *restrict c = ROW(cell, ar->c, 0), *restrict r = ROW(cell, ar->r, 0);
+    for (int64_t i = 0; i < N; i++) {
+        const cell *restrict x = ROW(cell, x_base, i);
+        for (int64_t j = 0; j < rows; j++) {
+            cell *restrict w = ROW(cell, w_base, j * N + i);
+            const cell *restrict sg = ROW(cell, y_base, j);
+            for (int m = 0; m < len; m++) {
+                cell u = (cell)(x[m] * r[m]);
+                cell v = (cell)((int32_t)u * c[m] / 10000);
+                cell vn = u == -32768 ? v : (cell)(-v);
+                cell dw = sg[m] > 0 ? v : sg[m] < 0 ? vn : 0;
+                w[m] = (cell)(w[m] + dw);
+            }
+        }
+    }
+}
+
+/* BSA83's ACE in cells (asn.batch.evaluation.criticize): xbar += (100 - lambda) x,
+   p = the wrapped sum of `v x 100 star-slash` of X and of the next inputs,
+   R_hat = R + `p gamma 100 star-slash` - p(X); v += `xbar beta 100 star-slash`
+   R_hat 10000 star-slash; xbar = `xbar lambda 100 star-slash`. R becomes R_hat. */
+static INLINE void fixed_critic(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                                int64_t m0, int len)
+{
+    int64_t k = pr->k, N = pr->inputs;
+    const void *x_base = pr->hidden ? ar->hx : ar->x;
+    view_t next = {sc->next, sc->width, 0};
+    fixed_sense(pr, ar, sc, next, m0, len);
+    int32_t *restrict old_p = sc->sum, *restrict p = sc->sum2;
+    cell fresh = (cell)(100 - pr->lambda);
+    for (int m = 0; m < len; m++) old_p[m] = p[m] = 0;
+    for (int64_t i = 0; i < N; i++) {
+        const cell *restrict x = ROW(cell, x_base, i), *restrict xn = VROW(cell, next, i);
+        const cell *restrict v = ROW(cell, ar->cv, i);
+        cell *restrict xbar = ROW(cell, ar->cxbar, i);
+        for (int m = 0; m < len; m++) {
+            xbar[m] = (cell)(xbar[m] + (cell)(fresh * x[m]));
+            old_p[m] += (cell)((int32_t)v[m] * x[m] / 100);
+            p[m] += (cell)((int32_t)v[m] * xn[m] / 100);
+        }
+    }
+    cell *restrict r = ROW(cell, ar->r, 0);
+    for (int m = 0; m < len; m++) {
+        cell ahead = (cell)((int32_t)(cell)p[m] * (int32_t)pr->gamma / 100);
+        r[m] = (cell)((cell)(r[m] + ahead) - (cell)old_p[m]);
+    }
+    for (int64_t i = 0; i < N; i++) {
+        cell *restrict v = ROW(cell, ar->cv, i), *restrict xbar = ROW(cell, ar->cxbar, i);
+        for (int m = 0; m < len; m++) {
+            cell scaled = (cell)((int32_t)xbar[m] * (int32_t)pr->beta / 100);
+            v[m] = (cell)(v[m] + (cell)((int32_t)scaled * r[m] / 10000));
+            xbar[m] = (cell)((int32_t)xbar[m] * (int32_t)pr->lambda / 100);
+        }
+    }
+}
+
+/* EVAL, REINF by the schedule (and the critic), both layers' UPDATE-WS, TRACES. */
+static INLINE void fixed_learn(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                               int64_t m0, int len, int reading)
+{
+    int64_t k = pr->k, J = pr->joints, H = pr->hidden;
     cell *restrict p = ROW(cell, ar->p, 0), *restrict pold = ROW(cell, ar->pold, 0);
     cell *restrict r = ROW(cell, ar->r, 0);
     for (int m = 0; m < len; m++) p[m] = 0;
@@ -261,23 +464,9 @@ static INLINE void fixed_learn(const params_t *pr, const arrays_t *ar, int64_t m
     } else {
         for (int m = 0; m < len; m++) r[m] = 0;
     }
-    /* UPDATE-WS: w_ji += ((x_i y_j 100 star-slash) R *) C 10000 star-slash, that is
-       the update of u = x_i R * or of -u (the cell -32768 is its own negative). */
-    const cell *restrict c = ROW(cell, ar->c, 0);
-    for (int64_t i = 0; i < N; i++) {
-        const cell *restrict x = ROW(cell, ar->x, i);
-        for (int64_t j = 0; j < J; j++) {
-            cell *restrict w = ROW(cell, ar->w, j * N + i);
-            const cell *restrict sg = ROW(cell, ar->y, j);
-            for (int m = 0; m < len; m++) {
-                cell u = (cell)(x[m] * r[m]);
-                cell v = (cell)((int32_t)u * c[m] / 10000);
-                cell vn = u == -32768 ? v : (cell)(-v);
-                cell dw = sg[m] > 0 ? v : sg[m] < 0 ? vn : 0;
-                w[m] = (cell)(w[m] + dw);
-            }
-        }
-    }
+    if (pr->critic) fixed_critic(pr, ar, sc, m0, len);
+    if (H) fixed_update(pr, ar, ar->hw, ar->hx, ar->hy, H, pr->inputs, m0, len);
+    fixed_update(pr, ar, ar->w, ar->x, ar->y, J, H ? H : pr->inputs, m0, len);
     if (reading)
         for (int m = 0; m < len; m++) pold[m] = p[m];
 }
@@ -285,49 +474,75 @@ static INLINE void fixed_learn(const params_t *pr, const arrays_t *ar, int64_t m
 static INLINE void fixed_body(const params_t *pr, const arrays_t *ar, scratch_t *sc, int64_t m0,
                               int len, int64_t t)
 {
-    fixed_sense(pr, ar, m0, len);
+    int64_t k = pr->k, J = pr->joints;
+    view_t x = {pr->hidden ? ar->hx : ar->x, k, m0};
+    fixed_sense(pr, ar, sc, x, m0, len);
     fixed_calc_act(pr, ar, sc, m0, len);
+    if (pr->obstacle)
+        for (int64_t i = 0; i < J; i++) memcpy(sc->start_cell[i], ROW(cell, ar->pos, i), 2 * len);
     fixed_act(pr, ar, sc, m0, len);
-    fixed_learn(pr, ar, m0, len, reads(pr, t));
+    if (pr->obstacle) fixed_obstacle(pr, ar, sc, m0, len);
+    fixed_learn(pr, ar, sc, m0, len, reads(pr, t));
 }
 
 /* -- float64 --------------------------------------------------------------------- */
 
-/* The float ramps clip(0.25 - p/75, 0, 1), clip(0.25 + p/75, 0, 1). */
-static INLINE void float_ramps(double *restrict x0, double *restrict x1, const double *restrict p,
-                               int len)
+/* The float encoder's inputs of each joint's value (`from[i]`, len machines)
+   into rows row0.. of `to`: the ramps clip(0.25 -+ p/75, 0, 1), or tiles
+   (the tile floor(((p + 100) n T - 200 t) / (200 T)) held in 0..n-1 on, 1/T). */
+static INLINE void float_code(const params_t *pr, view_t to, int64_t row0,
+                              const double *const *from, int len)
 {
-    for (int m = 0; m < len; m++) {
-        double t = p[m] / 75.0;
-        x0[m] = clip(0.25 - t, 0.0, 1.0);
-        x1[m] = clip(0.25 + t, 0.0, 1.0);
-    }
-}
-
-static INLINE void float_sense(const params_t *pr, const arrays_t *ar, int64_t m0, int len)
-{
-    int64_t k = pr->k, J = pr->joints;
-    for (int64_t i = 0; i < J; i++)
-        float_ramps(ROW(double, ar->x, 2 * i), ROW(double, ar->x, 2 * i + 1),
-                    ROW(double, ar->pos, i), len);
-    if (pr->goal_inputs) {
-        for (int64_t i = 0; i < J; i++) {
-            double *restrict x0 = ROW(double, ar->x, 2 * J + 2 * i);
-            double *restrict x1 = ROW(double, ar->x, 2 * J + 2 * i + 1);
-            const cell *restrict g = ROW(cell, ar->goal, i);
+    int64_t J = pr->joints;
+    for (int64_t i = 0; i < J; i++) {
+        const double *restrict p = from[i];
+        if (pr->encoder == RAMPS) {
+            double *restrict x0 = VROW(double, to, row0 + 2 * i);
+            double *restrict x1 = VROW(double, to, row0 + 2 * i + 1);
             for (int m = 0; m < len; m++) {
-                double t = (double)g[m] / 75.0;
+                double t = p[m] / 75.0;
                 x0[m] = clip(0.25 - t, 0.0, 1.0);
                 x1[m] = clip(0.25 + t, 0.0, 1.0);
             }
+            continue;
+        }
+        int64_t T = pr->tilings, n = pr->tiles;
+        double on = 1.0 / (double)T, wide = (double)(n * T), span = (double)(2 * RANGE * T);
+        for (int64_t t = 0; t < T; t++) {
+            double shift = (double)(2 * RANGE * t);
+            for (int64_t slot = 0; slot < n; slot++) {
+                double *restrict x = VROW(double, to, row0 + (i * T + t) * n + slot);
+                for (int m = 0; m < len; m++) {
+                    double at = clip(floor(((p[m] + (double)RANGE) * wide - shift) / span), 0.0,
+                                     (double)(n - 1));
+                    x[m] = at == (double)slot ? on : 0.0;
+                }
+            }
         }
     }
-    if (pr->actuator != VELOCITY && pr->actuator != ACCELERATION) return;
-    int64_t at = (pr->goal_inputs ? 4 : 2) * J;
+}
+
+static INLINE void float_sense(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                               view_t to, int64_t m0, int len)
+{
+    int64_t k = pr->k, J = pr->joints, P = pr->position_inputs;
+    const double *from[MAX_JOINTS];
+    for (int64_t i = 0; i < J; i++) from[i] = ROW(double, ar->pos, i);
+    float_code(pr, to, 0, from, len);
+    if (pr->goal_inputs) {
+        for (int64_t i = 0; i < J; i++) {
+            const cell *restrict g = ROW(cell, ar->goal, i);
+            for (int m = 0; m < len; m++) sc->goal_float[i][m] = (double)g[m];
+            from[i] = sc->goal_float[i];
+        }
+        float_code(pr, to, P, from, len);
+    }
+    if (!has_velocity(pr)) return;
+    int64_t at = pr->goal_inputs ? 2 * P : P;
     double twice = (double)(2 * pr->speed_limit);
     for (int64_t i = 0; i < J; i++) { /* clip(0.5 -+ v/(2L), 0, 1) */
-        double *restrict x0 = ROW(double, ar->x, at + 2 * i);
-        double *restrict x1 = ROW(double, ar->x, at + 2 * i + 1);
+        double *restrict x0 = VROW(double, to, at + 2 * i);
+        double *restrict x1 = VROW(double, to, at + 2 * i + 1);
         const double *restrict v = ROW(double, ar->vel, i);
         for (int m = 0; m < len; m++) {
             double half = v[m] / twice;
@@ -337,32 +552,48 @@ static INLINE void float_sense(const params_t *pr, const arrays_t *ar, int64_t m
     }
 }
 
-/* S_j = sum_i w_ji x_i in index order; the activation S + (DIST - 400) 1.22 STD / 10^4. */
-static INLINE void float_calc_act(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
-                                  int64_t m0, int len)
+/* One layer: S_j = sum_i w_ji x_i in index order, the activation S + (DIST -
+   400) 1.22 STD / 10^4 (kept in a where asked), Y its sign. */
+static INLINE void float_layer(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                               const double *w_base, const double *x_base, double *s_base,
+                               double *y_base, int64_t rows, int64_t N, int keep, int64_t m0,
+                               int len)
 {
-    int64_t k = pr->k, J = pr->joints, N = pr->inputs;
+    int64_t k = pr->k;
     const cell *restrict std = ROW(cell, ar->std, 0);
-    for (int64_t j = 0; j < J; j++) {
-        double *restrict s = ROW(double, ar->s, j);
+    for (int64_t j = 0; j < rows; j++) {
+        double *restrict s = ROW(double, s_base, j);
         {
-            const double *restrict w = ROW(double, ar->w, j * N);
-            const double *restrict x = ROW(double, ar->x, 0);
+            const double *restrict w = ROW(double, w_base, j * N);
+            const double *restrict x = ROW(double, x_base, 0);
             for (int m = 0; m < len; m++) s[m] = w[m] * x[m];
         }
         for (int64_t i = 1; i < N; i++) {
-            const double *restrict w = ROW(double, ar->w, j * N + i);
-            const double *restrict x = ROW(double, ar->x, i);
+            const double *restrict w = ROW(double, w_base, j * N + i);
+            const double *restrict x = ROW(double, x_base, i);
             for (int m = 0; m < len; m++) s[m] = s[m] + w[m] * x[m];
         }
-        double *restrict a = sc->a[j], *restrict y = ROW(double, ar->y, j);
+        double *restrict y = ROW(double, y_base, j);
         uint16_t *restrict rnd = sc->rnd;
         for (int m = 0; m < len; m++) {
             double dist = (double)((int64_t)dist_of(&rnd[m]) - 400);
-            a[m] = s[m] + dist * 1.22 * (double)std[m] / 1e4;
-            y[m] = a[m] > 0 ? 1.0 : a[m] < 0 ? -1.0 : a[m] == a[m] ? 0.0 : a[m]; /* np.sign */
+            double a = s[m] + dist * 1.22 * (double)std[m] / 1e4;
+            if (keep) sc->a[j][m] = a;
+            y[m] = a > 0 ? 1.0 : a < 0 ? -1.0 : a == a ? 0.0 : a; /* np.sign */
         }
     }
+}
+
+static INLINE void float_calc_act(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                                  int64_t m0, int len)
+{
+    int64_t k = pr->k, J = pr->joints, H = pr->hidden;
+    if (H) {
+        float_layer(pr, ar, sc, ar->hw, ar->hx, ar->hs, ar->hy, H, pr->inputs, 0, m0, len);
+        for (int64_t h = 0; h < H; h++)
+            memcpy(ROW(double, ar->x, h), ROW(double, ar->hy, h), sizeof(double) * len);
+    }
+    float_layer(pr, ar, sc, ar->w, ar->x, ar->s, ar->y, J, H ? H : pr->inputs, 1, m0, len);
 }
 
 static INLINE void float_act(const params_t *pr, const arrays_t *ar, const scratch_t *restrict sc,
@@ -397,10 +628,69 @@ static INLINE void float_act(const params_t *pr, const arrays_t *ar, const scrat
     }
 }
 
-static INLINE void float_learn(const params_t *pr, const arrays_t *ar, int64_t m0, int len,
-                               int reading)
+static INLINE void float_obstacle(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                                  int64_t m0, int len)
 {
-    int64_t k = pr->k, J = pr->joints, N = pr->inputs;
+    int64_t k = pr->k, J = pr->joints;
+#define FLOAT_POS(i) ROW(double, ar->pos, i)
+#define FLOAT_VEL(i) ROW(double, ar->vel, i)
+    BLOCK_BODY(double, sc->start_float, FLOAT_POS, FLOAT_VEL)
+}
+
+/* w += x y R (C / 10^4), one layer. */
+static INLINE void float_update(const params_t *pr, const arrays_t *ar, double *w_base,
+                                const double *x_base, const double *y_base, int64_t rows,
+                                int64_t N, int64_t m0, int len)
+{
+    int64_t k = pr->k;
+    const cell *restrict c = ROW(cell, ar->c, 0);
+    const double *restrict r = ROW(double, ar->r, 0);
+    for (int64_t j = 0; j < rows; j++) {
+        const double *restrict y = ROW(double, y_base, j);
+        for (int64_t i = 0; i < N; i++) {
+            double *restrict w = ROW(double, w_base, j * N + i);
+            const double *restrict x = ROW(double, x_base, i);
+            for (int m = 0; m < len; m++) w[m] = w[m] + x[m] * y[m] * r[m] * ((double)c[m] / 1e4);
+        }
+    }
+}
+
+/* The ACE in float64, in asn.batch.evaluation.float_criticize's order. */
+static INLINE void float_critic(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                                int64_t m0, int len)
+{
+    int64_t k = pr->k, N = pr->inputs;
+    double beta = (double)pr->beta / 100.0, gamma = (double)pr->gamma / 100.0;
+    double lambda = (double)pr->lambda / 100.0;
+    const void *x_base = pr->hidden ? ar->hx : ar->x;
+    view_t next = {sc->next, sc->width, 0};
+    float_sense(pr, ar, sc, next, m0, len);
+    double *restrict old_p = sc->dsum, *restrict p = sc->dsum2;
+    for (int64_t i = 0; i < N; i++) {
+        const double *restrict x = ROW(double, x_base, i), *restrict xn = VROW(double, next, i);
+        const double *restrict v = ROW(double, ar->cv, i);
+        double *restrict xbar = ROW(double, ar->cxbar, i);
+        for (int m = 0; m < len; m++) {
+            xbar[m] = xbar[m] + (1.0 - lambda) * x[m];
+            old_p[m] = i == 0 ? v[m] * x[m] : old_p[m] + v[m] * x[m];
+            p[m] = i == 0 ? v[m] * xn[m] : p[m] + v[m] * xn[m];
+        }
+    }
+    double *restrict r = ROW(double, ar->r, 0);
+    for (int m = 0; m < len; m++) r[m] = r[m] + gamma * p[m] - old_p[m];
+    for (int64_t i = 0; i < N; i++) {
+        double *restrict v = ROW(double, ar->cv, i), *restrict xbar = ROW(double, ar->cxbar, i);
+        for (int m = 0; m < len; m++) {
+            v[m] = v[m] + beta * r[m] * xbar[m];
+            xbar[m] = xbar[m] * lambda;
+        }
+    }
+}
+
+static INLINE void float_learn(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                               int64_t m0, int len, int reading)
+{
+    int64_t k = pr->k, J = pr->joints, H = pr->hidden;
     double *restrict p = ROW(double, ar->p, 0), *restrict pold = ROW(double, ar->pold, 0);
     double *restrict r = ROW(double, ar->r, 0);
     for (int64_t i = 0; i < J; i++) { /* P = the sum of the squared errors, joint by joint */
@@ -428,15 +718,9 @@ static INLINE void float_learn(const params_t *pr, const arrays_t *ar, int64_t m
     } else {
         for (int m = 0; m < len; m++) r[m] = 0.0;
     }
-    const cell *restrict c = ROW(cell, ar->c, 0); /* w += x y R (C / 10^4) */
-    for (int64_t j = 0; j < J; j++) {
-        const double *restrict y = ROW(double, ar->y, j);
-        for (int64_t i = 0; i < N; i++) {
-            double *restrict w = ROW(double, ar->w, j * N + i);
-            const double *restrict x = ROW(double, ar->x, i);
-            for (int m = 0; m < len; m++) w[m] = w[m] + x[m] * y[m] * r[m] * ((double)c[m] / 1e4);
-        }
-    }
+    if (pr->critic) float_critic(pr, ar, sc, m0, len);
+    if (H) float_update(pr, ar, ar->hw, ar->hx, ar->hy, H, pr->inputs, m0, len);
+    float_update(pr, ar, ar->w, ar->x, ar->y, J, H ? H : pr->inputs, m0, len);
     if (reading)
         for (int m = 0; m < len; m++) pold[m] = p[m];
 }
@@ -444,10 +728,16 @@ static INLINE void float_learn(const params_t *pr, const arrays_t *ar, int64_t m
 static INLINE void float_body(const params_t *pr, const arrays_t *ar, scratch_t *sc, int64_t m0,
                               int len, int64_t t)
 {
-    float_sense(pr, ar, m0, len);
+    int64_t k = pr->k, J = pr->joints;
+    view_t x = {pr->hidden ? ar->hx : ar->x, k, m0};
+    float_sense(pr, ar, sc, x, m0, len);
     float_calc_act(pr, ar, sc, m0, len);
+    if (pr->obstacle)
+        for (int64_t i = 0; i < J; i++)
+            memcpy(sc->start_float[i], ROW(double, ar->pos, i), sizeof(double) * len);
     float_act(pr, ar, sc, m0, len);
-    float_learn(pr, ar, m0, len, reads(pr, t));
+    if (pr->obstacle) float_obstacle(pr, ar, sc, m0, len);
+    float_learn(pr, ar, sc, m0, len, reads(pr, t));
 }
 
 /* -- the recording, the blocks, the instruction sets ------------------------------- */
@@ -478,14 +768,13 @@ static void record(const params_t *pr, const arrays_t *ar, int is_float, int64_t
 }
 
 /* n steps of every machine of the chunk, a block at a time. */
-#define RUN(name, body, goal_setup)                                                           \
+#define RUN(name, body)                                                                        \
     static INLINE void name(const params_t *pr, const arrays_t *ar, scratch_t *sc, int is_float) \
     {                                                                                          \
         int recorded = ar->rec_pos || ar->rec_p || ar->rec_r || ar->rec_d2;                    \
         for (int64_t m0 = 0; m0 < pr->k; m0 += BLOCK) {                                        \
             int len = (int)(pr->k - m0 < BLOCK ? pr->k - m0 : BLOCK);                          \
             for (int m = 0; m < len; m++) sc->rnd[m] = (uint16_t)ar->rnd[m0 + m];              \
-            if (pr->goal_inputs) goal_setup(pr, ar, m0, len);                                  \
             for (int64_t t = 1; t <= pr->n; t++) {                                             \
                 body(pr, ar, sc, m0, len, t);                                                  \
                 if (pr->every > 0 && t % pr->every == 0 && recorded)                           \
@@ -495,13 +784,8 @@ static void record(const params_t *pr, const arrays_t *ar, int is_float, int64_t
         }                                                                                      \
     }
 
-static INLINE void no_setup(const params_t *pr, const arrays_t *ar, int64_t m0, int len)
-{
-    (void)pr, (void)ar, (void)m0, (void)len;
-}
-
-RUN(run_fixed, fixed_body, fixed_goal_inputs)
-RUN(run_float, float_body, no_setup)
+RUN(run_fixed, fixed_body)
+RUN(run_float, float_body)
 
 #define KERNEL(name, attributes)                                                              \
     attributes static void name(const params_t *pr, const arrays_t *ar, scratch_t *sc, int f) \
@@ -593,25 +877,41 @@ static PyObject *py_run(PyObject *self, PyObject *args)
     }
     if (int64s(params_seq, v, N_PARAMS, 0) < 0 || int64s(addresses_seq, a, N_ADDRESSES, 1) < 0)
         return NULL;
-    params_t pr = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7],
-                   v[8], v[9], v[10], v[11], v[12], v[13], v[14], v[15]};
+    params_t pr;
+    memcpy(&pr, v, sizeof pr);
     if (pr.joints < 1 || pr.joints > MAX_JOINTS || pr.inputs < 1 || pr.k < 0 || pr.n < 0 ||
         pr.every < 0 || pr.actuator < 0 || pr.actuator > ACCELERATION || pr.evaluation < 0 ||
-        pr.evaluation > AT_GOAL || pr.speed_limit < 1 || pr.eval_every < 1) {
+        pr.evaluation > AT_GOAL || pr.speed_limit < 1 || pr.eval_every < 1 || pr.encoder < 0 ||
+        pr.encoder > BOX_TABLE || pr.tilings < 1 || pr.tiles < 1 || pr.hidden < 0 ||
+        pr.hidden > MAX_HIDDEN || pr.position_inputs < 1 || pr.position_inputs > pr.inputs ||
+        (pr.encoder == BOX_TABLE && (is_float || pr.position_inputs != table_rows(pr.joints)))) {
         PyErr_SetString(PyExc_ValueError, "a parameter of the general step is out of range");
         return NULL;
     }
+    void *at[N_ADDRESSES];
+    for (int i = 0; i < N_ADDRESSES; i++) at[i] = P(void *, a[i]);
     arrays_t ar = {
-        P(void *, a[0]),  P(void *, a[1]),  P(void *, a[2]),  P(void *, a[3]),  P(void *, a[4]),
-        P(void *, a[5]),  P(void *, a[6]),  P(void *, a[7]),  P(void *, a[8]),  P(cell *, a[9]),
-        P(cell *, a[10]), P(cell *, a[11]), P(cell *, a[12]), P(int64_t *, a[13]),
-        P(void *, a[14]), P(void *, a[15]), P(void *, a[16]), P(double *, a[17]),
+        at[0],           at[1],           at[2],           at[3],           at[4],
+        at[5],           at[6],           at[7],           at[8],           (cell *)at[9],
+        (cell *)at[10],  (cell *)at[11],  (cell *)at[12],  (int64_t *)at[13], at[14],
+        at[15],          at[16],          at[17],          at[18],          at[19],
+        at[20],          at[21],          at[22],          (double *)at[23],
     };
     scratch_t *sc = PyMem_RawMalloc(sizeof *sc);
     if (!sc) return PyErr_NoMemory();
+    sc->width = pr.k < BLOCK ? pr.k : BLOCK;
+    sc->next = NULL;
+    if (pr.critic) { /* the critic's next inputs, a block's */
+        sc->next = PyMem_RawMalloc((size_t)pr.inputs * (size_t)(sc->width + 1) * sizeof(double));
+        if (!sc->next) {
+            PyMem_RawFree(sc);
+            return PyErr_NoMemory();
+        }
+    }
     Py_BEGIN_ALLOW_THREADS
     kernel_of(isa)(&pr, &ar, sc, is_float);
     Py_END_ALLOW_THREADS
+    PyMem_RawFree(sc->next);
     PyMem_RawFree(sc);
     Py_RETURN_NONE;
 }

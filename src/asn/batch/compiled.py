@@ -39,24 +39,34 @@ _TRIED = False
 _DEFAULT = Config().to_dict()
 _FREE = frozenset(
     ("joints", "goal_inputs", "actuator", "max_step", "speed_limit", "arithmetic")
-    + ("evaluation", "eval_every", "goal_radius", "step_cost")
+    + ("evaluation", "eval_every", "goal_radius", "step_cost", "encoder")
     + ("boxes", "tilings", "tiles", "delay", "beta", "gamma", "critic_trace")
+    + ("hidden", "obstacle", "critic")
 )
 """The options the compiled step reads (or that no covered configuration reads)."""
 _ACTUATORS = {"increment": 0, "variable": 1, "velocity": 2, "acceleration": 3}
 _EVALUATIONS = {"every-step": 0, "every": 1, "goal": 2}
+_ENCODERS = {"ramps": 0, "boxes": 1, "tiles": 1, "box-table": 2}
+_FLOAT_ENCODERS = frozenset(("ramps", "boxes", "tiles"))
+"""The encoders of the float step (the box table's float form is numpy's)."""
+_MAX_JOINTS = 8
 _ARRAYS = ("pos", "vel", "w", "x", "s", "y", "p", "pold", "r", "goal", "c", "std", "stepsize")
+_LEARNED = ("hw", "hx", "hs", "hy", "critic_v", "critic_xbar")
 _RECORDED = ("position", "payoff", "reinforcement", "distance2")
 
 
 def covers(config: Config) -> bool:
     """Whether the compiled step runs `config` (else the numpy lane does): the ramps,
-    with or without goal inputs, any actuator, any number of joints, fixed or float,
-    evaluated every step, every K or at the goal; every other option at its 1982 value
-    (no hidden layer, obstacle, traces, critic or delay)."""
+    boxes, tiles or (fixed) the box table, with or without goal inputs, any actuator,
+    any number of joints, fixed or float, evaluated every step, every K or at the goal,
+    with or without the hidden layer, the obstacle and BSA83's ACE; every other option
+    at its 1982 value (no traces, payoff critic, delay or independent noise)."""
     chosen = config.to_dict()
-    return config.evaluation in _EVALUATIONS and all(
-        value == _DEFAULT.get(name) for name, value in chosen.items() if name not in _FREE
+    encoders = _FLOAT_ENCODERS if config.arithmetic == "float" else _ENCODERS
+    return (
+        config.evaluation in _EVALUATIONS
+        and config.encoder in encoders
+        and all(value == _DEFAULT.get(name) for name, value in chosen.items() if name not in _FREE)
     )
 
 
@@ -93,15 +103,20 @@ def engine() -> str:
 
 
 def _shapes(config: Config, k: int) -> dict[str, tuple[int, ...]]:
-    joints, inputs = config.joints, config.inputs
-    rows = {"w": (joints, inputs, k), "x": (inputs, k)}
+    joints, inputs, hidden = config.joints, config.inputs, config.hidden
+    outputs = config.output_inputs
+    rows = {"w": (joints, outputs, k), "x": (outputs, k), "hw": (hidden, inputs, k)}
     rows.update({name: (joints, k) for name in ("pos", "vel", "s", "y", "goal")})
+    rows.update({name: (hidden, k) for name in ("hs", "hy")})
+    rows.update({name: (inputs, k) for name in ("hx", "critic_v", "critic_xbar")})
     return rows
 
 
 def _lane_addresses(lane, k: int) -> list[int]:
-    """The lane's arrays' addresses in the C's order; Y is the signs in fixed point."""
-    shapes = _shapes(lane.config, k)
+    """The lane's arrays' addresses in the C's order; Y is the signs in fixed point;
+    the hidden layer's and the critic's 0 where the configuration has none."""
+    config = lane.config
+    shapes = _shapes(config, k)
     kind = np.float64 if lane.float else np.int16
     found = []
     for name in _ARRAYS:
@@ -111,7 +126,25 @@ def _lane_addresses(lane, k: int) -> list[int]:
             cells_compiled.address(array, np.int16 if cells else kind, shapes.get(name, (k,)))
         )
     found.append(cells_compiled.address(lane.rnd, np.int64, (k,)))
+    for name in _LEARNED:
+        used = config.critic if name.startswith("critic") else config.hidden
+        found.append(cells_compiled.address(getattr(lane, name), kind, shapes[name]) if used else 0)
     return found
+
+
+def _options(config: Config) -> tuple[int, ...]:
+    """The encoder's, the hidden layer's, the obstacle's and the critic's parameters."""
+    tilings, tiles = {"boxes": (1, config.boxes), "tiles": (config.tilings, config.tiles)}.get(
+        config.encoder, (1, 1)
+    )
+    box = [bound for pair in config.obstacle or () for bound in pair]
+    return (
+        *(_ENCODERS[config.encoder], config.position_inputs, tilings, tiles, config.hidden),
+        *(int(config.obstacle is not None), int(config.critic), config.beta, config.gamma),
+        config.critic_trace,
+        *box,
+        *[0] * (2 * _MAX_JOINTS - len(box)),
+    )
 
 
 def _records(out: dict | None, every: int, n: int, lo: int, k: int, lane) -> tuple[int, list[int]]:
@@ -157,5 +190,6 @@ def step(lane, n: int, every: int = 0, out: dict | None = None, lo: int = 0) -> 
         *(_ACTUATORS[config.actuator], config.max_step, config.speed_limit),
         *(int(config.goal_inputs), _EVALUATIONS[config.evaluation], config.eval_every),
         *(config.goal_radius, config.step_cost),
+        *_options(config),
     )
     module.run(name, lane.float, params, [*addresses, *recorded])

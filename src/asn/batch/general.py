@@ -78,7 +78,7 @@ def __getattr__(name: str):
 class FixedLane(arrays.LaneArrays):
     """Up to CHUNK machines of a fixed-arithmetic batch, contiguous, with scratch."""
 
-    compiled = False  # stepped by asn.batch.compiled (a HiddenLane never is)
+    compiled = False  # stepped by asn.batch.compiled
     prepared = False  # the numpy words' scratch made (a HiddenLane makes its own)
 
     def __init__(self, b: Batch, lo: int, hi: int):
@@ -324,6 +324,7 @@ class HiddenLane(FixedLane):
         self.gaussian = arrays.Gauss(self.std)
         self.update_hidden = arrays.UpdateWS(self.c, self.hw.shape)
         self.update = arrays.UpdateWS(self.c, self.w.shape)
+        self.compiled = _runs_compiled(self.config)
 
     def store(self, b: Batch, lo: int, hi: int) -> None:
         cells = ("pos", "vel", "w", "x", "s", "rnd", "p", "pold", "r")
