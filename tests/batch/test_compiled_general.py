@@ -289,3 +289,147 @@ def test_each_path_steps_as_the_scalar_machine(options):
     for steps in (7, 1, 12):
         run_both(b, ms, steps)
         assert_same(b, ms)
+
+
+# -- the obstacle, the hidden layer, the ACE and the coarse codes ------------------------
+
+WALL = ((15, 25), (-40, 40), (-40, 40))
+LEARNED = [
+    {"obstacle": WALL},
+    {"obstacle": WALL, "actuator": "velocity", "speed_limit": 6},
+    {"obstacle": ((-3, 3),), "joints": 1, "actuator": "acceleration"},
+    {"hidden": 1},
+    {"hidden": 5, "goal_inputs": True, "actuator": "acceleration"},
+    {"hidden": 32, "actuator": "variable"},
+    {"critic": True},
+    {"critic": True, "evaluation": "every", "eval_every": 4, "beta": 100, "gamma": 0},
+    {"critic": True, "critic_trace": 99, "beta": 1, "gamma": 100, "goal_inputs": True},
+    {"critic": True, "hidden": 3, "evaluation": "goal", "goal_radius": 30, "obstacle": WALL},
+    {"encoder": "boxes", "boxes": 7},
+    {"encoder": "boxes", "boxes": 1, "joints": 1},
+    {"encoder": "tiles", "tilings": 3, "tiles": 4, "goal_inputs": True, "actuator": "velocity"},
+    {"encoder": "tiles", "critic": True, "hidden": 2},
+    {"encoder": "box-table", "joints": 2, "critic": True},
+    {"encoder": "box-table", "obstacle": WALL, "evaluation": "goal", "goal_radius": 5},
+]
+
+
+def _covered(options: dict) -> bool:
+    return batch_compiled.covers(Config.from_options(**options))
+
+
+@built
+@pytest.mark.parametrize("arithmetic", ARITHMETICS)
+@pytest.mark.parametrize("options", LEARNED, ids=_name)
+def test_each_learned_option_equals_the_numpy_lane(options, arithmetic):
+    options = {**options, "arithmetic": arithmetic}
+    if not _covered(options):
+        assert options["encoder"] == "box-table" and arithmetic == "float"
+        return
+    n = 9 if options.get("encoder") == "box-table" else 300
+    want = assert_equal(batch_maker(options, n, seed=len(str(options)), chunk=128), 30, every=3)
+    assert (want.weights != 0).any()
+    if options.get("critic"):
+        assert (want.critic_weights != 0).any() and (want.critic_traces != 0).any()
+    if options.get("hidden"):
+        assert (want.hidden_weights != 0).any()
+
+
+@built
+@pytest.mark.parametrize("arithmetic", ARITHMETICS)
+@pytest.mark.parametrize(
+    "n, chunk", [(1, 1), (1, 4096), (3, 2), (255, 4096), (256, 256), (257, 4096), (513, 100)]
+)
+def test_the_learned_options_at_sizes_and_chunk_edges(n, chunk, arithmetic):
+    """N=1, odd N, the C block's edge (256) and chunks that cut it: the critic's
+    next inputs are a block's."""
+    options = {"critic": True, "hidden": 3, "obstacle": WALL, "encoder": "tiles"}
+    options = {**options, "arithmetic": arithmetic, "evaluation": "goal", "goal_radius": 25}
+    assert_equal(batch_maker(options, n, seed=n + chunk, chunk=chunk), 11, every=2, calls=2)
+
+
+@built
+@pytest.mark.parametrize("arithmetic", ARITHMETICS)
+@pytest.mark.parametrize(
+    "options",
+    [
+        {"obstacle": WALL, "critic": True},
+        {"hidden": 8, "critic": True, "obstacle": WALL},
+        {"encoder": "boxes", "critic": True, "actuator": "velocity"},
+    ],
+    ids=_name,
+)
+def test_the_learned_options_frozen_c_0_std_0(options, arithmetic):
+    """The layers experiment's frozen runs: C 0 STD 0 after learning, from one start."""
+    options = {**options, "arithmetic": arithmetic}
+
+    def make():
+        b = batch_maker(options, 200, seed=4)()
+        b.steps(60)
+        b.c, b.std = 0, 0
+        b.move_to((60, 0, 0))
+        return b
+
+    want = assert_equal(make, 40, every=1, record=("position", "distance2"))
+    assert len({tuple(p) for p in want.position.tolist()}) > 1
+
+
+@built
+@pytest.mark.parametrize(
+    "options",
+    [
+        {"critic": True, "beta": 100, "gamma": 100, "critic_trace": 0},
+        {"hidden": 4, "critic": True, "actuator": "acceleration"},
+        {"obstacle": ((-32768, 0), (-5, 32767), (-32768, 32767)), "actuator": "variable"},
+        {"encoder": "tiles", "tilings": 5, "tiles": 7, "critic": True},
+        {"encoder": "box-table", "joints": 1, "critic": True},
+    ],
+    ids=_name,
+)
+def test_the_learned_options_wrap_every_cell(options):
+    """Far starts and goals, C and STD at the cell's ends, R far out: v, xbar, the
+    hidden layer's W and S, the tiles' and the box table's edges wrap and saturate."""
+    ends = np.array([-32768, 32767, -32767, 32766, 0, 1, -1, 99, -101])
+    n, joints = 300, options.get("joints", 3)
+
+    def make():
+        rng = np.random.default_rng(11)
+        return Batch(
+            rng.integers(0, 65536, n),
+            rng.choice(ends, (n, joints)),
+            rng.choice(ends, (n, joints)),
+            rng.choice(ends, n),
+            rng.choice(ends, n),
+            rng.choice(np.array([-32768, 32767, 300, -1, 0]), n),
+            r=rng.choice(ends, n),
+            max_step=100,
+            speed_limit=100,
+            **options,
+        )
+
+    want = assert_equal(make, 20, every=5)
+    assert (np.abs(want.weights) > 20000).any()
+    if options.get("critic"):
+        assert (np.abs(want.critic_weights) > 10000).any()
+
+
+# -- the experiments' configurations run compiled ------------------------------------------
+
+
+def _layers_rows():
+    from asn.experiments import layers
+
+    rows = [(name, kind) for name in layers.NETWORKS for kind in ARITHMETICS]
+    rows += [(name, kind) for name in layers.BUDGET_ROWS for kind in ARITHMETICS]
+    rows += [(name, kind) for name in layers.TABLE_ROWS for kind in layers.TABLE_ARITHMETICS]
+    return [(layers.network_config(name, kind), f"{name}, {kind}") for name, kind in rows]
+
+
+@pytest.mark.parametrize("config, name", _layers_rows(), ids=[n for _, n in _layers_rows()])
+def test_every_layers_row_is_covered(config, name):
+    """Each network of the layers experiment, its budget rows and its table rows
+    (in the arithmetics they run in) steps compiled where the extension is built."""
+    assert batch_compiled.covers(config), name
+    if batch_compiled.engine() != "numpy":
+        b = Batch([1, 2, 3], config=config)
+        assert b.engine(b, 0, 3).compiled

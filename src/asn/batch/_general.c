@@ -94,6 +94,13 @@ typedef struct {
     uint16_t rnd[BLOCK];
     void *next;
     int64_t width;
+    /* A coarse code's X in fixed point (tiles, the box table), as the rows
+       that may be non-zero and their values, `count` a machine, machine
+       innermost (row a of machine m at a * BLOCK + m); the next inputs' too. */
+    int sparse;
+    int64_t count;
+    int32_t *rows, *next_rows;
+    cell *vals, *next_vals;
 } scratch_t;
 
 /* Where an encoder writes: row i of X at base + i * stride + offset. */
@@ -254,23 +261,117 @@ static INLINE void fixed_sense(const params_t *pr, const arrays_t *ar, scratch_t
     }
 }
 
+/* The rows of X that a coarse code may set (the tiles on, the box table's
+   box, every velocity ramp) for the position, goal and velocity: `count`. */
+static INLINE int64_t listed_rows(const params_t *pr)
+{
+    int64_t part = pr->encoder == TILES ? pr->joints * pr->tilings : 1;
+    return part * (pr->goal_inputs ? 2 : 1) + (has_velocity(pr) ? 2 * pr->joints : 0);
+}
+
+/* One part's rows and values of a coarse code (fixed_code's), from list row a on. */
+static INLINE int64_t fixed_list_part(const params_t *pr, scratch_t *restrict sc, int32_t *rows,
+                                      cell *vals, int64_t a, int64_t row0, const cell *from,
+                                      int64_t m0, int len)
+{
+    int64_t k = pr->k, J = pr->joints;
+    int32_t *restrict index = sc->index;
+    if (pr->encoder == TILES) {
+        int64_t T = pr->tilings, n = pr->tiles;
+        cell on = (cell)(ON / T);
+        for (int64_t i = 0; i < J; i++) {
+            const cell *restrict p = ROW(cell, from, i);
+            for (int64_t t = 0; t < T; t++, a++) {
+                int64_t base = row0 + (i * T + t) * n;
+                for (int m = 0; m < len; m++) {
+                    int64_t at = ((int64_t)p[m] + RANGE) * (n * T) - 2 * RANGE * t;
+                    int64_t tile = clip_int(floor_div(at, 2 * RANGE * T), 0, n - 1);
+                    rows[a * BLOCK + m] = (int32_t)(base + tile);
+                    vals[a * BLOCK + m] = on;
+                }
+            }
+        }
+        return a;
+    }
+    for (int m = 0; m < len; m++) index[m] = 0; /* BOX_TABLE */
+    for (int64_t i = 0; i < J; i++) {
+        const cell *restrict p = ROW(cell, from, i);
+        for (int m = 0; m < len; m++) {
+            int64_t b = floor_div((int64_t)p[m] + RANGE + TABLE_BOX / 2, TABLE_BOX);
+            index[m] = index[m] * TABLE_SIDE + (int32_t)clip_int(b, 0, TABLE_SIDE - 1);
+        }
+    }
+    for (int m = 0; m < len; m++) {
+        rows[a * BLOCK + m] = (int32_t)(row0 + index[m]);
+        vals[a * BLOCK + m] = ON;
+    }
+    return a + 1;
+}
+
+/* SENSE of a coarse code as a list: the rows X may have non-zero and their values. */
+static INLINE void fixed_list(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                              int32_t *rows, cell *vals, int64_t m0, int len)
+{
+    int64_t k = pr->k, J = pr->joints, P = pr->position_inputs;
+    int64_t a = fixed_list_part(pr, sc, rows, vals, 0, 0, ar->pos, m0, len);
+    if (pr->goal_inputs) a = fixed_list_part(pr, sc, rows, vals, a, P, ar->goal, m0, len);
+    if (!has_velocity(pr)) return;
+    int64_t at = pr->goal_inputs ? 2 * P : P;
+    double limit = (double)pr->speed_limit;
+    for (int64_t i = 0; i < J; i++, a += 2) {
+        const cell *restrict v = ROW(cell, ar->vel, i);
+        for (int m = 0; m < len; m++) {
+            cell q = (cell)(int32_t)((double)v[m] * 50.0 / limit);
+            cell down = (cell)(50 - q), up = (cell)(q + 50);
+            rows[a * BLOCK + m] = (int32_t)(at + 2 * i);
+            vals[a * BLOCK + m] = CLAMP(down);
+            rows[(a + 1) * BLOCK + m] = (int32_t)(at + 2 * i + 1);
+            vals[(a + 1) * BLOCK + m] = CLAMP(up);
+        }
+    }
+}
+
+/* SENSE of a coarse code after the block's first step: the last step's rows
+   of X to 0, then this step's set (the rows of a part never meet). */
+static INLINE void fixed_sense_listed(const params_t *pr, const arrays_t *ar,
+                                      scratch_t *restrict sc, cell *x_base, int64_t m0, int len)
+{
+    int64_t k = pr->k, count = sc->count;
+    for (int64_t a = 0; a < count; a++)
+        for (int m = 0; m < len; m++) x_base[(size_t)sc->rows[a * BLOCK + m] * k + m0 + m] = 0;
+    fixed_list(pr, ar, sc, sc->rows, sc->vals, m0, len);
+    for (int64_t a = 0; a < count; a++)
+        for (int m = 0; m < len; m++)
+            x_base[(size_t)sc->rows[a * BLOCK + m] * k + m0 + m] = sc->vals[a * BLOCK + m];
+}
+
 /* One layer's CALC-ACT: S_j = the wrapped sum of `W X 100 star-slash` over its
    N inputs (float32, exact for inputs 0..100 and -+1.00), GAUSS, the
    activation S + GAUSS (into q where given) and Y = its sign times `scale`. */
 static INLINE void fixed_layer(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
                                const cell *w_base, const cell *x_base, cell *s_base, cell *y_base,
-                               int64_t rows, int64_t N, cell scale, int keep, int64_t m0, int len)
+                               int64_t rows, int64_t N, cell scale, int keep, int listed,
+                               int64_t m0, int len)
 {
     int64_t k = pr->k;
     const cell *restrict std = ROW(cell, ar->std, 0);
     for (int64_t j = 0; j < rows; j++) {
         int32_t *restrict sum = sc->sum;
         for (int m = 0; m < len; m++) sum[m] = 0;
-        for (int64_t i = 0; i < N; i++) {
-            const cell *restrict w = ROW(cell, w_base, j * N + i);
-            const cell *restrict x = ROW(cell, x_base, i);
-            for (int m = 0; m < len; m++)
-                sum[m] += (int32_t)((float)w[m] * (float)x[m] / 100.0f);
+        if (listed) { /* X is 0 off the listed rows, and so is each term */
+            const cell *restrict w = ROW(cell, w_base, j * N);
+            for (int64_t a = 0; a < sc->count; a++)
+                for (int m = 0; m < len; m++) {
+                    size_t row = (size_t)sc->rows[a * BLOCK + m] * (size_t)k;
+                    sum[m] += (int32_t)((float)w[row + m] * (float)sc->vals[a * BLOCK + m] / 100.0f);
+                }
+        } else {
+            for (int64_t i = 0; i < N; i++) {
+                const cell *restrict w = ROW(cell, w_base, j * N + i);
+                const cell *restrict x = ROW(cell, x_base, i);
+                for (int m = 0; m < len; m++)
+                    sum[m] += (int32_t)((float)w[m] * (float)x[m] / 100.0f);
+            }
         }
         cell *restrict s = ROW(cell, s_base, j), *restrict sg = ROW(cell, y_base, j);
         uint16_t *restrict rnd = sc->rnd;
@@ -293,10 +394,12 @@ static INLINE void fixed_calc_act(const params_t *pr, const arrays_t *ar, scratc
 {
     int64_t k = pr->k, J = pr->joints, H = pr->hidden;
     if (H) {
-        fixed_layer(pr, ar, sc, ar->hw, ar->hx, ar->hs, ar->hy, H, pr->inputs, ON, 0, m0, len);
+        fixed_layer(pr, ar, sc, ar->hw, ar->hx, ar->hs, ar->hy, H, pr->inputs, ON, 0, sc->sparse,
+                    m0, len);
         for (int64_t h = 0; h < H; h++) memcpy(ROW(cell, ar->x, h), ROW(cell, ar->hy, h), 2 * len);
     }
-    fixed_layer(pr, ar, sc, ar->w, ar->x, ar->s, ar->y, J, H ? H : pr->inputs, 1, 1, m0, len);
+    fixed_layer(pr, ar, sc, ar->w, ar->x, ar->s, ar->y, J, H ? H : pr->inputs, 1, 1,
+                sc->sparse && !H, m0, len);
 }
 
 /* ACT in the actuator's mode: the drive `Y 1 YEXP 0 0 *E STEPSIZE *` or
@@ -371,12 +474,33 @@ static INLINE void fixed_obstacle(const params_t *pr, const arrays_t *ar, scratc
 /* UPDATE-WS of one layer: w_ji += ((x_i y_j 100 star-slash) R *) C 10000 star-slash,
    that is the update of u = x_i R * or of -u by Y's sign (the cell -32768 is
    its own negative). */
-static INLINE void fixed_update(const params_t *pr, const arrays_t *ar, cell *w_base,
-                                const cell *x_base, const cell *y_base, int64_t rows, int64_t N,
-                                int64_t m0, int len)
+#define UPDATE_CELL(w, x, sg, m)                                                            \
+    do {                                                                                     \
+        cell u = (cell)((x) * r[m]);                                                         \
+        cell v = (cell)((int32_t)u * c[m] / 10000);                                          \
+        cell vn = u == -32768 ? v : (cell)(-v);                                              \
+        cell dw = (sg) > 0 ? v : (sg) < 0 ? vn : 0;                                          \
+        (w) = (cell)((w) + dw);                                                              \
+    } while (0)
+
+static INLINE void fixed_update(const params_t *pr, const arrays_t *ar, const scratch_t *sc,
+                                cell *w_base, const cell *x_base, const cell *y_base,
+                                int64_t rows, int64_t N, int listed, int64_t m0, int len)
 {
     int64_t k = pr->k;
     const cell *restrict c = ROW(cell, ar->c, 0), *restrict r = ROW(cell, ar->r, 0);
+    if (listed) { /* x 0 is u 0: no change off the listed rows */
+        for (int64_t j = 0; j < rows; j++) {
+            cell *restrict w = ROW(cell, w_base, j * N);
+            const cell *restrict sg = ROW(cell, y_base, j);
+            for (int64_t a = 0; a < sc->count; a++)
+                for (int m = 0; m < len; m++) {
+                    size_t row = (size_t)sc->rows[a * BLOCK + m] * (size_t)k;
+                    UPDATE_CELL(w[row + m], sc->vals[a * BLOCK + m], sg[m], m);
+                }
+        }
+        return;
+    }
     for (int64_t i = 0; i < N; i++) {
         const cell *restrict x = ROW(cell, x_base, i);
         for (int64_t j = 0; j < rows; j++) {
@@ -402,12 +526,26 @@ static INLINE void fixed_critic(const params_t *pr, const arrays_t *ar, scratch_
 {
     int64_t k = pr->k, N = pr->inputs;
     const void *x_base = pr->hidden ? ar->hx : ar->x;
-    view_t next = {sc->next, sc->width, 0};
-    fixed_sense(pr, ar, sc, next, m0, len);
     int32_t *restrict old_p = sc->sum, *restrict p = sc->sum2;
     cell fresh = (cell)(100 - pr->lambda);
     for (int m = 0; m < len; m++) old_p[m] = p[m] = 0;
-    for (int64_t i = 0; i < N; i++) {
+    if (sc->sparse) { /* X and the next inputs 0 off their listed rows */
+        const cell *v0 = ROW(cell, ar->cv, 0);
+        cell *xbar0 = ROW(cell, ar->cxbar, 0);
+        fixed_list(pr, ar, sc, sc->next_rows, sc->next_vals, m0, len);
+        for (int64_t a = 0; a < sc->count; a++)
+            for (int m = 0; m < len; m++) {
+                size_t row = (size_t)sc->rows[a * BLOCK + m] * (size_t)k;
+                cell x = sc->vals[a * BLOCK + m];
+                xbar0[row + m] = (cell)(xbar0[row + m] + (cell)(fresh * x));
+                old_p[m] += (cell)((int32_t)v0[row + m] * x / 100);
+                row = (size_t)sc->next_rows[a * BLOCK + m] * (size_t)k;
+                p[m] += (cell)((int32_t)v0[row + m] * sc->next_vals[a * BLOCK + m] / 100);
+            }
+    }
+    view_t next = {sc->next, sc->width, 0};
+    if (!sc->sparse) fixed_sense(pr, ar, sc, next, m0, len);
+    for (int64_t i = 0; !sc->sparse && i < N; i++) {
         const cell *restrict x = ROW(cell, x_base, i), *restrict xn = VROW(cell, next, i);
         const cell *restrict v = ROW(cell, ar->cv, i);
         cell *restrict xbar = ROW(cell, ar->cxbar, i);
@@ -465,8 +603,9 @@ static INLINE void fixed_learn(const params_t *pr, const arrays_t *ar, scratch_t
         for (int m = 0; m < len; m++) r[m] = 0;
     }
     if (pr->critic) fixed_critic(pr, ar, sc, m0, len);
-    if (H) fixed_update(pr, ar, ar->hw, ar->hx, ar->hy, H, pr->inputs, m0, len);
-    fixed_update(pr, ar, ar->w, ar->x, ar->y, J, H ? H : pr->inputs, m0, len);
+    if (H) fixed_update(pr, ar, sc, ar->hw, ar->hx, ar->hy, H, pr->inputs, sc->sparse, m0, len);
+    fixed_update(pr, ar, sc, ar->w, ar->x, ar->y, J, H ? H : pr->inputs, sc->sparse && !H, m0,
+                 len);
     if (reading)
         for (int m = 0; m < len; m++) pold[m] = p[m];
 }
@@ -476,7 +615,12 @@ static INLINE void fixed_body(const params_t *pr, const arrays_t *ar, scratch_t 
 {
     int64_t k = pr->k, J = pr->joints;
     view_t x = {pr->hidden ? ar->hx : ar->x, k, m0};
-    fixed_sense(pr, ar, sc, x, m0, len);
+    if (sc->sparse && t > 1) {
+        fixed_sense_listed(pr, ar, sc, x.base, m0, len);
+    } else {
+        fixed_sense(pr, ar, sc, x, m0, len);
+        if (sc->sparse) fixed_list(pr, ar, sc, sc->rows, sc->vals, m0, len);
+    }
     fixed_calc_act(pr, ar, sc, m0, len);
     if (pr->obstacle)
         for (int64_t i = 0; i < J; i++) memcpy(sc->start_cell[i], ROW(cell, ar->pos, i), 2 * len);
@@ -900,19 +1044,27 @@ static PyObject *py_run(PyObject *self, PyObject *args)
     scratch_t *sc = PyMem_RawMalloc(sizeof *sc);
     if (!sc) return PyErr_NoMemory();
     sc->width = pr.k < BLOCK ? pr.k : BLOCK;
-    sc->next = NULL;
-    if (pr.critic) { /* the critic's next inputs, a block's */
-        sc->next = PyMem_RawMalloc((size_t)pr.inputs * (size_t)(sc->width + 1) * sizeof(double));
-        if (!sc->next) {
-            PyMem_RawFree(sc);
-            return PyErr_NoMemory();
-        }
+    sc->sparse = !is_float && pr.encoder != RAMPS;
+    sc->count = sc->sparse ? listed_rows(&pr) : 0;
+    size_t listed = (size_t)sc->count * BLOCK;
+    sc->next = pr.critic && !sc->sparse /* the critic's next inputs, a block's */
+                   ? PyMem_RawMalloc((size_t)pr.inputs * (size_t)(sc->width + 1) * sizeof(double))
+                   : NULL;
+    sc->rows = sc->sparse ? PyMem_RawMalloc(2 * listed * sizeof(int32_t) + 1) : NULL;
+    sc->vals = sc->sparse ? PyMem_RawMalloc(2 * listed * sizeof(cell) + 1) : NULL;
+    sc->next_rows = sc->rows ? sc->rows + listed : NULL;
+    sc->next_vals = sc->vals ? sc->vals + listed : NULL;
+    int failed = (pr.critic && !sc->sparse && !sc->next) || (sc->sparse && !(sc->rows && sc->vals));
+    if (!failed) {
+        Py_BEGIN_ALLOW_THREADS
+        kernel_of(isa)(&pr, &ar, sc, is_float);
+        Py_END_ALLOW_THREADS
     }
-    Py_BEGIN_ALLOW_THREADS
-    kernel_of(isa)(&pr, &ar, sc, is_float);
-    Py_END_ALLOW_THREADS
     PyMem_RawFree(sc->next);
+    PyMem_RawFree(sc->rows);
+    PyMem_RawFree(sc->vals);
     PyMem_RawFree(sc);
+    if (failed) return PyErr_NoMemory();
     Py_RETURN_NONE;
 }
 
