@@ -158,11 +158,21 @@ COVERS = [
     ({"hidden": 32, "arithmetic": "float", "critic": True}, True),
     ({"obstacle": ((20, 30), (-40, 40), (-5, 5))}, True),
     ({"critic": True, "beta": 7, "gamma": 99, "critic_trace": 0}, True),
-    ({"trace": 90}, False),
-    ({"trace": 90, "hidden": 2}, False),
+    ({"trace": 90}, True),
+    ({"trace": 90, "hidden": 2, "arithmetic": "float"}, True),
+    ({"evaluation": "every", "critic": True, "critic_kind": "payoff"}, True),
+    (
+        {
+            "evaluation": "every",
+            "critic": True,
+            "critic_kind": "payoff",
+            "critic_encoder": "quadratic",
+        },
+        True,
+    ),
     ({"evaluation": "delayed"}, False),
     ({"evaluation": "delayed", "critic": True}, False),
-    ({"evaluation": "every", "critic": True, "critic_kind": "payoff"}, False),
+    ({"evaluation": "delayed", "delay": 3, "trace": 5}, False),
     ({"encoder": "boxes", "noise": "independent", "arithmetic": "float"}, False),
 ]
 
@@ -186,9 +196,10 @@ def test_an_option_the_predicate_does_not_know_is_not_covered(monkeypatch):
         ({"joints": 2}, FixedLane, True),
         ({"arithmetic": "float"}, FloatLane, True),
         ({"encoder": "boxes"}, FixedLane, True),
-        ({"arithmetic": "float", "trace": 50}, FloatLane, False),
+        ({"arithmetic": "float", "trace": 50}, FloatLane, True),
+        ({"arithmetic": "float", "evaluation": "delayed"}, FloatLane, False),
         ({"hidden": 2}, HiddenLane, True),
-        ({"hidden": 2, "trace": 10}, HiddenLane, False),
+        ({"hidden": 2, "evaluation": "delayed"}, HiddenLane, False),
         ({"hidden": 2, "arithmetic": "float"}, FloatHiddenLane, True),
         ({"encoder": "box-table", "arithmetic": "float"}, FloatLane, False),
     ],
@@ -224,7 +235,7 @@ def test_the_engine_names_the_widest_isa_or_the_one_asked_for(monkeypatch):
 
 @built
 def test_the_step_refuses_an_uncovered_lane_and_wrong_arrays():
-    b = Batch([1, 2, 3], (10, 10, 10), trace=20)
+    b = Batch([1, 2, 3], (10, 10, 10), evaluation="delayed")
     with pytest.raises(ValueError, match="does not cover"):
         batch_compiled.step(b.engine(b, 0, 3), 1)
     b = Batch([1, 2, 3], (10, 10), joints=2)
@@ -277,8 +288,8 @@ def test_without_the_extension_the_engine_is_numpy(monkeypatch):
         {"evaluation": "goal", "actuator": "variable", "joints": 2},  # compiled where built
         {"hidden": 2},  # compiled where built
         {"encoder": "boxes", "goal_inputs": True},  # compiled where built
-        {"trace": 60, "evaluation": "every", "eval_every": 3},  # numpy
-        {"encoder": "tiles", "trace": 10},  # numpy: the lane's scratch on first use
+        {"trace": 60, "evaluation": "every", "eval_every": 3},  # compiled where built
+        {"encoder": "tiles", "evaluation": "delayed", "delay": 2},  # numpy: scratch on first use
         {"hidden": 3, "critic": True, "obstacle": ((-5, 5), (-40, 40), (-40, 40))},
     ],
     ids=_name,
@@ -311,6 +322,15 @@ LEARNED = [
     {"encoder": "tiles", "critic": True, "hidden": 2},
     {"encoder": "box-table", "joints": 2, "critic": True},
     {"encoder": "box-table", "obstacle": WALL, "evaluation": "goal", "goal_radius": 5},
+    {"trace": 60},
+    {"trace": 1, "hidden": 4, "actuator": "velocity"},
+    {"trace": 99, "critic": True, "evaluation": "every", "eval_every": 5},
+    {"trace": 40, "encoder": "tiles", "goal_inputs": True},
+    {"critic": True, "critic_kind": "payoff", "evaluation": "every", "eval_every": 10},
+    {"critic": True, "critic_kind": "payoff", "critic_encoder": "boxes", "boxes": 20},
+    {"critic": True, "critic_kind": "payoff", "critic_encoder": "tiles", "trace": 30},
+    {"critic": True, "critic_kind": "payoff", "critic_encoder": "quadratic", "beta": 100},
+    {"critic": True, "critic_kind": "payoff", "hidden": 3, "encoder": "boxes", "goal_inputs": True},
 ]
 
 
@@ -330,7 +350,10 @@ def test_each_learned_option_equals_the_numpy_lane(options, arithmetic):
     want = assert_equal(batch_maker(options, n, seed=len(str(options)), chunk=128), 30, every=3)
     assert (want.weights != 0).any()
     if options.get("critic"):
-        assert (want.critic_weights != 0).any() and (want.critic_traces != 0).any()
+        assert (want.critic_weights != 0).any()
+        assert options.get("critic_kind") == "payoff" or (want.critic_traces != 0).any()
+    if options.get("trace"):
+        assert (want.eligibility != 0).any()
     if options.get("hidden"):
         assert (want.hidden_weights != 0).any()
 
@@ -383,6 +406,8 @@ def test_the_learned_options_frozen_c_0_std_0(options, arithmetic):
         {"obstacle": ((-32768, 0), (-5, 32767), (-32768, 32767)), "actuator": "variable"},
         {"encoder": "tiles", "tilings": 5, "tiles": 7, "critic": True},
         {"encoder": "box-table", "joints": 1, "critic": True},
+        {"trace": 50, "hidden": 2},
+        {"critic": True, "critic_kind": "payoff", "critic_encoder": "quadratic", "trace": 10},
     ],
     ids=_name,
 )
@@ -410,10 +435,35 @@ def test_the_learned_options_wrap_every_cell(options):
     want = assert_equal(make, 20, every=5)
     assert (np.abs(want.weights) > 20000).any()
     if options.get("critic"):
-        assert (np.abs(want.critic_weights) > 10000).any()
+        far = 1000 if options.get("critic_kind") == "payoff" else 10000  # its steps normed
+        assert (np.abs(want.critic_weights) > far).any()
 
 
 # -- the experiments' configurations run compiled ------------------------------------------
+
+
+def _experiment_configs():
+    from asn.experiments import critic, representation
+
+    rows = [
+        (c, f"critic: {n}") for n, c in {**critic.CONDITIONS, **critic.SWEEP_CONDITIONS}.items()
+    ]
+    for _, c, scale, _ in representation._cases("fixed"):
+        rows.append((c, f"representation: {c.encoder} {c.boxes} {c.tilings}x{c.tiles}, {scale}"))
+    return [
+        (config.replace(arithmetic=kind), f"{name}, {kind}")
+        for config, name in rows
+        for kind in ARITHMETICS
+    ]
+
+
+@pytest.mark.parametrize(
+    "config, name", _experiment_configs(), ids=[n for _, n in _experiment_configs()]
+)
+def test_every_critic_and_representation_row_is_covered(config, name):
+    """Each condition of the critic experiment (its sweep's too) and each encoder of
+    the representation experiment, in both arithmetics."""
+    assert batch_compiled.covers(config), name
 
 
 def _layers_rows():

@@ -46,24 +46,33 @@ typedef int16_t cell;
 enum { BLOCK = 256, MAX_JOINTS = 8, MAX_HIDDEN = 32 };
 enum { INCREMENT, VARIABLE, VELOCITY, ACCELERATION };
 enum { EVERY_STEP, EVERY_K, AT_GOAL };
-enum { RAMPS, TILES, BOX_TABLE };
+enum { RAMPS, TILES, BOX_TABLE, QUADRATIC, INPUTS = -1 };
+enum { NO_CRITIC, ACE, PAYOFF };
 enum { RANGE = 100, GOAL_PAYOFF = 100, FAILURE_PAYOFF = -100, ON = 100 };
 enum { TABLE_BOX = 10, TABLE_SIDE = 22 };
 
 /* The configuration and the call, as asn.batch.compiled passes them: `inputs`
    the encoded inputs X (the hidden layer's with `hidden`), `position_inputs`
    the position's part of them; the encoder (boxes are one tiling); the
-   obstacle's box, lo and hi per joint, with `obstacle`; the ACE's beta,
-   gamma and lambda in hundredths with `critic`. */
+   obstacle's box, lo and hi per joint, with `obstacle`; the critic (the
+   ACE or the payoff critic) with its beta, gamma and lambda in hundredths,
+   the payoff critic's coding (INPUTS: the ASN's X) and its size; `trace`
+   the ASN's eligibility decay delta in hundredths (0: none). */
 typedef struct {
     int64_t joints, inputs, k, n, every, lo, total, start;
     int64_t actuator, max_step, speed_limit, goal_inputs, evaluation, eval_every;
     int64_t goal_radius, step_cost;
     int64_t encoder, position_inputs, tilings, tiles, hidden, obstacle;
     int64_t critic, beta, gamma, lambda;
+    int64_t coding, coding_tilings, coding_tiles, critic_inputs, trace;
     int64_t box[2 * MAX_JOINTS];
 } params_t;
-enum { N_PARAMS = 26 + 2 * MAX_JOINTS };
+enum { N_PARAMS = 31 + 2 * MAX_JOINTS };
+
+/* An encoder and its size (boxes are one tiling of `tiles`). */
+typedef struct {
+    int64_t encoder, tilings, tiles;
+} code_t;
 _Static_assert(sizeof(params_t) == N_PARAMS * sizeof(int64_t), "params_t is int64s");
 
 /* The chunk's arrays, rows of k machines (cells int16 or float64, as the
@@ -74,11 +83,11 @@ typedef struct {
     void *pos, *vel, *w, *x, *s, *y, *p, *pold, *r;
     cell *goal, *c, *std, *step;
     int64_t *rnd;
-    void *hw, *hx, *hs, *hy, *cv, *cxbar;
+    void *hw, *hx, *hs, *hy, *cv, *cxbar, *trace_e, *trace_he;
     void *rec_pos, *rec_p, *rec_r;
     double *rec_d2;
 } arrays_t;
-enum { N_ADDRESSES = 24 };
+enum { N_ADDRESSES = 26 };
 
 /* A block's scratch: the activations S + GAUSS, RND, the positions before
    ACT (the obstacle's), sums; `next` the critic's inputs of the position
@@ -193,17 +202,30 @@ static INLINE void fixed_ramps(cell *restrict x0, cell *restrict x1, const cell 
    of stride k) into rows row0.. of `to`: the ramps; tiles (CMAC, boxes one
    tiling: the tile ((p + 100) n T - 200 t) // (200 T) held in 0..n-1 on,
    100 // T); or the box table (one input of 1.00 per conjunctive box). */
-static INLINE void fixed_code(const params_t *pr, scratch_t *restrict sc, view_t to, int64_t row0,
-                              const cell *from, int64_t m0, int len)
+static INLINE void fixed_code(const params_t *pr, code_t code, scratch_t *restrict sc, view_t to,
+                              int64_t row0, const cell *from, int64_t m0, int len)
 {
     int64_t k = pr->k, J = pr->joints;
     int32_t *restrict index = sc->index;
-    if (pr->encoder == RAMPS) {
+    if (code.encoder == QUADRATIC) { /* u u 10 / (u >= 0 squared), u, 1.00; u held in -100..100 */
+        for (int64_t i = 0; i < J; i++) {
+            const cell *restrict p = ROW(cell, from, i);
+            cell *restrict x0 = VROW(cell, to, row0 + 3 * i);
+            cell *restrict x1 = VROW(cell, to, row0 + 3 * i + 1);
+            cell *restrict x2 = VROW(cell, to, row0 + 3 * i + 2);
+            for (int m = 0; m < len; m++) {
+                int32_t u = p[m] < -RANGE ? -RANGE : p[m] > RANGE ? RANGE : p[m];
+                x0[m] = (cell)(u * u / 10);
+                x1[m] = (cell)u;
+                x2[m] = ON;
+            }
+        }
+    } else if (code.encoder == RAMPS) {
         for (int64_t i = 0; i < J; i++)
             fixed_ramps(VROW(cell, to, row0 + 2 * i), VROW(cell, to, row0 + 2 * i + 1),
                         ROW(cell, from, i), len);
-    } else if (pr->encoder == TILES) {
-        int64_t T = pr->tilings, n = pr->tiles;
+    } else if (code.encoder == TILES) {
+        int64_t T = code.tilings, n = code.tiles;
         cell on = (cell)(ON / T);
         for (int64_t i = 0; i < J; i++) {
             const cell *restrict p = ROW(cell, from, i);
@@ -243,8 +265,9 @@ static INLINE void fixed_sense(const params_t *pr, const arrays_t *ar, scratch_t
                                view_t to, int64_t m0, int len)
 {
     int64_t k = pr->k, J = pr->joints, P = pr->position_inputs;
-    fixed_code(pr, sc, to, 0, ar->pos, m0, len);
-    if (pr->goal_inputs) fixed_code(pr, sc, to, P, ar->goal, m0, len);
+    code_t code = {pr->encoder, pr->tilings, pr->tiles};
+    fixed_code(pr, code, sc, to, 0, ar->pos, m0, len);
+    if (pr->goal_inputs) fixed_code(pr, code, sc, to, P, ar->goal, m0, len);
     if (!has_velocity(pr)) return;
     int64_t at = pr->goal_inputs ? 2 * P : P;
     double limit = (double)pr->speed_limit;
@@ -570,6 +593,78 @@ static INLINE void fixed_critic(const params_t *pr, const arrays_t *ar, scratch_
     }
 }
 
+/* The payoff critic in cells (asn.batch.evaluation.stand_in), on the inputs of
+   the position ACT has left (its own coding's, or X's): P_hat = the wrapped
+   sum of `v x 100 star-slash`; between readings R = POLD - P_hat and POLD =
+   P_hat; at a reading v += `step x norm star-slash`, step = `(P - P_hat)
+   beta 100 star-slash`, norm the wrapped sum of `x x 100 star-slash` (at least 1). */
+static INLINE void fixed_payoff(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                                int64_t m0, int len, int reading)
+{
+    int64_t k = pr->k, N = pr->critic_inputs;
+    view_t x = {sc->next, sc->width, 0};
+    if (pr->coding == INPUTS) {
+        fixed_sense(pr, ar, sc, x, m0, len);
+    } else {
+        code_t code = {pr->coding, pr->coding_tilings, pr->coding_tiles};
+        fixed_code(pr, code, sc, x, 0, ar->pos, m0, len);
+    }
+    int32_t *restrict estimate = sc->sum, *restrict norm = sc->sum2;
+    for (int m = 0; m < len; m++) estimate[m] = norm[m] = 0;
+    for (int64_t i = 0; i < N; i++) {
+        const cell *restrict v = ROW(cell, ar->cv, i), *restrict xi = VROW(cell, x, i);
+        for (int m = 0; m < len; m++) {
+            estimate[m] += (cell)((int32_t)v[m] * xi[m] / 100);
+            norm[m] += (cell)((int32_t)xi[m] * xi[m] / 100);
+        }
+    }
+    cell *restrict r = ROW(cell, ar->r, 0), *restrict pold = ROW(cell, ar->pold, 0);
+    const cell *restrict p = ROW(cell, ar->p, 0);
+    if (!reading) {
+        for (int m = 0; m < len; m++) {
+            r[m] = (cell)(pold[m] - (cell)estimate[m]);
+            pold[m] = (cell)estimate[m];
+        }
+        return;
+    }
+    for (int m = 0; m < len; m++) {
+        cell error = (cell)(p[m] - (cell)estimate[m]);
+        estimate[m] = (cell)((int32_t)error * (int32_t)pr->beta / 100); /* the step */
+        norm[m] = (cell)norm[m] < 1 ? 1 : (cell)norm[m];
+    }
+    for (int64_t i = 0; i < N; i++) {
+        cell *restrict v = ROW(cell, ar->cv, i);
+        const cell *restrict xi = VROW(cell, x, i);
+        for (int m = 0; m < len; m++) v[m] = (cell)(v[m] + (cell)(estimate[m] * xi[m] / norm[m]));
+    }
+}
+
+/* One layer's UPDATE-WS with traces in cells (asn.batch.evaluation.trace_update):
+   e = `e delta 100 star-slash` + `x y (100 - delta) 100 star-slash` (y in
+   hundredths: the signs times `scale`), w += `e R 100 star-slash C 10000 star-slash`. */
+static INLINE void fixed_traces(const params_t *pr, const arrays_t *ar, cell *e_base,
+                                cell *w_base, const cell *x_base, const cell *y_base, int32_t scale,
+                                int64_t rows, int64_t N, int64_t m0, int len)
+{
+    int64_t k = pr->k;
+    int32_t delta = (int32_t)pr->trace;
+    const cell *restrict c = ROW(cell, ar->c, 0), *restrict r = ROW(cell, ar->r, 0);
+    for (int64_t j = 0; j < rows; j++) {
+        const cell *restrict y = ROW(cell, y_base, j);
+        for (int64_t i = 0; i < N; i++) {
+            const cell *restrict x = ROW(cell, x_base, i);
+            cell *restrict e = ROW(cell, e_base, j * N + i), *restrict w = ROW(cell, w_base, j * N + i);
+            for (int m = 0; m < len; m++) {
+                int32_t xy = (int32_t)x[m] * ((int32_t)y[m] * scale);
+                cell fresh = (cell)(xy * (100 - delta) / 100);
+                e[m] = (cell)((cell)((int32_t)e[m] * delta / 100) + fresh);
+                cell change = (cell)((int32_t)e[m] * r[m] / 100);
+                w[m] = (cell)(w[m] + (cell)((int32_t)change * c[m] / 10000));
+            }
+        }
+    }
+}
+
 /* EVAL, REINF by the schedule (and the critic), both layers' UPDATE-WS, TRACES. */
 static INLINE void fixed_learn(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
                                int64_t m0, int len, int reading)
@@ -602,10 +697,16 @@ static INLINE void fixed_learn(const params_t *pr, const arrays_t *ar, scratch_t
     } else {
         for (int m = 0; m < len; m++) r[m] = 0;
     }
-    if (pr->critic) fixed_critic(pr, ar, sc, m0, len);
-    if (H) fixed_update(pr, ar, sc, ar->hw, ar->hx, ar->hy, H, pr->inputs, sc->sparse, m0, len);
-    fixed_update(pr, ar, sc, ar->w, ar->x, ar->y, J, H ? H : pr->inputs, sc->sparse && !H, m0,
-                 len);
+    if (pr->critic == ACE) fixed_critic(pr, ar, sc, m0, len);
+    if (pr->critic == PAYOFF) fixed_payoff(pr, ar, sc, m0, len, reading);
+    int64_t outputs = H ? H : pr->inputs;
+    if (pr->trace) { /* each layer by its own traces */
+        if (H) fixed_traces(pr, ar, ar->trace_he, ar->hw, ar->hx, ar->hy, 1, H, pr->inputs, m0, len);
+        fixed_traces(pr, ar, ar->trace_e, ar->w, ar->x, ar->y, ON, J, outputs, m0, len);
+    } else {
+        if (H) fixed_update(pr, ar, sc, ar->hw, ar->hx, ar->hy, H, pr->inputs, sc->sparse, m0, len);
+        fixed_update(pr, ar, sc, ar->w, ar->x, ar->y, J, outputs, sc->sparse && !H, m0, len);
+    }
     if (reading)
         for (int m = 0; m < len; m++) pold[m] = p[m];
 }
@@ -634,13 +735,25 @@ static INLINE void fixed_body(const params_t *pr, const arrays_t *ar, scratch_t 
 /* The float encoder's inputs of each joint's value (`from[i]`, len machines)
    into rows row0.. of `to`: the ramps clip(0.25 -+ p/75, 0, 1), or tiles
    (the tile floor(((p + 100) n T - 200 t) / (200 T)) held in 0..n-1 on, 1/T). */
-static INLINE void float_code(const params_t *pr, view_t to, int64_t row0,
+static INLINE void float_code(const params_t *pr, code_t code, view_t to, int64_t row0,
                               const double *const *from, int len)
 {
     int64_t J = pr->joints;
     for (int64_t i = 0; i < J; i++) {
         const double *restrict p = from[i];
-        if (pr->encoder == RAMPS) {
+        if (code.encoder == QUADRATIC) { /* u u / 1000, u / 100, 1.0; u = clip(p, -100, 100) */
+            double *restrict x0 = VROW(double, to, row0 + 3 * i);
+            double *restrict x1 = VROW(double, to, row0 + 3 * i + 1);
+            double *restrict x2 = VROW(double, to, row0 + 3 * i + 2);
+            for (int m = 0; m < len; m++) {
+                double u = clip(p[m], -(double)RANGE, (double)RANGE);
+                x0[m] = u * u / 1000.0;
+                x1[m] = u / 100.0;
+                x2[m] = 1.0;
+            }
+            continue;
+        }
+        if (code.encoder == RAMPS) {
             double *restrict x0 = VROW(double, to, row0 + 2 * i);
             double *restrict x1 = VROW(double, to, row0 + 2 * i + 1);
             for (int m = 0; m < len; m++) {
@@ -650,7 +763,7 @@ static INLINE void float_code(const params_t *pr, view_t to, int64_t row0,
             }
             continue;
         }
-        int64_t T = pr->tilings, n = pr->tiles;
+        int64_t T = code.tilings, n = code.tiles;
         double on = 1.0 / (double)T, wide = (double)(n * T), span = (double)(2 * RANGE * T);
         for (int64_t t = 0; t < T; t++) {
             double shift = (double)(2 * RANGE * t);
@@ -672,14 +785,15 @@ static INLINE void float_sense(const params_t *pr, const arrays_t *ar, scratch_t
     int64_t k = pr->k, J = pr->joints, P = pr->position_inputs;
     const double *from[MAX_JOINTS];
     for (int64_t i = 0; i < J; i++) from[i] = ROW(double, ar->pos, i);
-    float_code(pr, to, 0, from, len);
+    code_t code = {pr->encoder, pr->tilings, pr->tiles};
+    float_code(pr, code, to, 0, from, len);
     if (pr->goal_inputs) {
         for (int64_t i = 0; i < J; i++) {
             const cell *restrict g = ROW(cell, ar->goal, i);
             for (int m = 0; m < len; m++) sc->goal_float[i][m] = (double)g[m];
             from[i] = sc->goal_float[i];
         }
-        float_code(pr, to, P, from, len);
+        float_code(pr, code, to, P, from, len);
     }
     if (!has_velocity(pr)) return;
     int64_t at = pr->goal_inputs ? 2 * P : P;
@@ -831,6 +945,69 @@ static INLINE void float_critic(const params_t *pr, const arrays_t *ar, scratch_
     }
 }
 
+/* The payoff critic in float64 (asn.batch.evaluation.float_stand_in). */
+static INLINE void float_payoff(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
+                                int64_t m0, int len, int reading)
+{
+    int64_t k = pr->k, J = pr->joints, N = pr->critic_inputs;
+    view_t x = {sc->next, sc->width, 0};
+    if (pr->coding == INPUTS) {
+        float_sense(pr, ar, sc, x, m0, len);
+    } else {
+        code_t code = {pr->coding, pr->coding_tilings, pr->coding_tiles};
+        const double *from[MAX_JOINTS];
+        for (int64_t i = 0; i < J; i++) from[i] = ROW(double, ar->pos, i);
+        float_code(pr, code, x, 0, from, len);
+    }
+    double *restrict estimate = sc->dsum, *restrict norm = sc->dsum2;
+    for (int64_t i = 0; i < N; i++) {
+        const double *restrict v = ROW(double, ar->cv, i), *restrict xi = VROW(double, x, i);
+        for (int m = 0; m < len; m++) {
+            estimate[m] = i == 0 ? v[m] * xi[m] : estimate[m] + v[m] * xi[m];
+            norm[m] = i == 0 ? xi[m] * xi[m] : norm[m] + xi[m] * xi[m];
+        }
+    }
+    double *restrict r = ROW(double, ar->r, 0), *restrict pold = ROW(double, ar->pold, 0);
+    const double *restrict p = ROW(double, ar->p, 0);
+    if (!reading) {
+        for (int m = 0; m < len; m++) {
+            r[m] = pold[m] - estimate[m];
+            pold[m] = estimate[m];
+        }
+        return;
+    }
+    double beta = (double)pr->beta / 100.0;
+    for (int m = 0; m < len; m++) estimate[m] = beta * (p[m] - estimate[m]) / norm[m];
+    for (int64_t i = 0; i < N; i++) {
+        double *restrict v = ROW(double, ar->cv, i);
+        const double *restrict xi = VROW(double, x, i);
+        for (int m = 0; m < len; m++) v[m] = v[m] + estimate[m] * xi[m];
+    }
+}
+
+/* One layer's UPDATE-WS with traces in float64: e = d e + (1 - d) (x y); w += e R C. */
+static INLINE void float_traces(const params_t *pr, const arrays_t *ar, double *e_base,
+                                double *w_base, const double *x_base, const double *y_base,
+                                int64_t rows, int64_t N, int64_t m0, int len)
+{
+    int64_t k = pr->k;
+    double d = (double)pr->trace / 100.0;
+    const cell *restrict c = ROW(cell, ar->c, 0);
+    const double *restrict r = ROW(double, ar->r, 0);
+    for (int64_t j = 0; j < rows; j++) {
+        const double *restrict y = ROW(double, y_base, j);
+        for (int64_t i = 0; i < N; i++) {
+            const double *restrict x = ROW(double, x_base, i);
+            double *restrict e = ROW(double, e_base, j * N + i);
+            double *restrict w = ROW(double, w_base, j * N + i);
+            for (int m = 0; m < len; m++) {
+                e[m] = d * e[m] + (1.0 - d) * (x[m] * y[m]);
+                w[m] = w[m] + e[m] * r[m] * ((double)c[m] / 1e4);
+            }
+        }
+    }
+}
+
 static INLINE void float_learn(const params_t *pr, const arrays_t *ar, scratch_t *restrict sc,
                                int64_t m0, int len, int reading)
 {
@@ -862,9 +1039,15 @@ static INLINE void float_learn(const params_t *pr, const arrays_t *ar, scratch_t
     } else {
         for (int m = 0; m < len; m++) r[m] = 0.0;
     }
-    if (pr->critic) float_critic(pr, ar, sc, m0, len);
-    if (H) float_update(pr, ar, ar->hw, ar->hx, ar->hy, H, pr->inputs, m0, len);
-    float_update(pr, ar, ar->w, ar->x, ar->y, J, H ? H : pr->inputs, m0, len);
+    if (pr->critic == ACE) float_critic(pr, ar, sc, m0, len);
+    if (pr->critic == PAYOFF) float_payoff(pr, ar, sc, m0, len, reading);
+    if (pr->trace) { /* each layer by its own traces */
+        if (H) float_traces(pr, ar, ar->trace_he, ar->hw, ar->hx, ar->hy, H, pr->inputs, m0, len);
+        float_traces(pr, ar, ar->trace_e, ar->w, ar->x, ar->y, J, H ? H : pr->inputs, m0, len);
+    } else {
+        if (H) float_update(pr, ar, ar->hw, ar->hx, ar->hy, H, pr->inputs, m0, len);
+        float_update(pr, ar, ar->w, ar->x, ar->y, J, H ? H : pr->inputs, m0, len);
+    }
     if (reading)
         for (int m = 0; m < len; m++) pold[m] = p[m];
 }
@@ -1028,7 +1211,11 @@ static PyObject *py_run(PyObject *self, PyObject *args)
         pr.evaluation > AT_GOAL || pr.speed_limit < 1 || pr.eval_every < 1 || pr.encoder < 0 ||
         pr.encoder > BOX_TABLE || pr.tilings < 1 || pr.tiles < 1 || pr.hidden < 0 ||
         pr.hidden > MAX_HIDDEN || pr.position_inputs < 1 || pr.position_inputs > pr.inputs ||
-        (pr.encoder == BOX_TABLE && (is_float || pr.position_inputs != table_rows(pr.joints)))) {
+        (pr.encoder == BOX_TABLE && (is_float || pr.position_inputs != table_rows(pr.joints))) ||
+        pr.encoder == QUADRATIC || pr.critic < NO_CRITIC || pr.critic > PAYOFF ||
+        pr.coding < INPUTS || pr.coding == BOX_TABLE || pr.coding > QUADRATIC ||
+        pr.coding_tilings < 1 || pr.coding_tiles < 1 || pr.critic_inputs < 0 || pr.trace < 0 ||
+        pr.trace > 99) {
         PyErr_SetString(PyExc_ValueError, "a parameter of the general step is out of range");
         return NULL;
     }
@@ -1039,7 +1226,8 @@ static PyObject *py_run(PyObject *self, PyObject *args)
         at[5],           at[6],           at[7],           at[8],           (cell *)at[9],
         (cell *)at[10],  (cell *)at[11],  (cell *)at[12],  (int64_t *)at[13], at[14],
         at[15],          at[16],          at[17],          at[18],          at[19],
-        at[20],          at[21],          at[22],          (double *)at[23],
+        at[20],          at[21],          at[22],          at[23],          at[24],
+        (double *)at[25],
     };
     scratch_t *sc = PyMem_RawMalloc(sizeof *sc);
     if (!sc) return PyErr_NoMemory();
@@ -1047,14 +1235,15 @@ static PyObject *py_run(PyObject *self, PyObject *args)
     sc->sparse = !is_float && pr.encoder != RAMPS;
     sc->count = sc->sparse ? listed_rows(&pr) : 0;
     size_t listed = (size_t)sc->count * BLOCK;
-    sc->next = pr.critic && !sc->sparse /* the critic's next inputs, a block's */
-                   ? PyMem_RawMalloc((size_t)pr.inputs * (size_t)(sc->width + 1) * sizeof(double))
+    int dense_next = (pr.critic == ACE && !sc->sparse) || pr.critic == PAYOFF;
+    sc->next = dense_next /* the critic's next inputs, a block's */
+                   ? PyMem_RawMalloc((size_t)pr.critic_inputs * (size_t)(sc->width + 1) * sizeof(double))
                    : NULL;
     sc->rows = sc->sparse ? PyMem_RawMalloc(2 * listed * sizeof(int32_t) + 1) : NULL;
     sc->vals = sc->sparse ? PyMem_RawMalloc(2 * listed * sizeof(cell) + 1) : NULL;
     sc->next_rows = sc->rows ? sc->rows + listed : NULL;
     sc->next_vals = sc->vals ? sc->vals + listed : NULL;
-    int failed = (pr.critic && !sc->sparse && !sc->next) || (sc->sparse && !(sc->rows && sc->vals));
+    int failed = (dense_next && !sc->next) || (sc->sparse && !(sc->rows && sc->vals));
     if (!failed) {
         Py_BEGIN_ALLOW_THREADS
         kernel_of(isa)(&pr, &ar, sc, is_float);

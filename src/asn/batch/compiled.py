@@ -41,17 +41,20 @@ _FREE = frozenset(
     ("joints", "goal_inputs", "actuator", "max_step", "speed_limit", "arithmetic")
     + ("evaluation", "eval_every", "goal_radius", "step_cost", "encoder")
     + ("boxes", "tilings", "tiles", "delay", "beta", "gamma", "critic_trace")
-    + ("hidden", "obstacle", "critic")
+    + ("hidden", "obstacle", "critic", "critic_kind", "critic_encoder", "trace")
 )
 """The options the compiled step reads (or that no covered configuration reads)."""
 _ACTUATORS = {"increment": 0, "variable": 1, "velocity": 2, "acceleration": 3}
 _EVALUATIONS = {"every-step": 0, "every": 1, "goal": 2}
 _ENCODERS = {"ramps": 0, "boxes": 1, "tiles": 1, "box-table": 2}
 _FLOAT_ENCODERS = frozenset(("ramps", "boxes", "tiles"))
+_CODINGS = {"inputs": -1, "boxes": 1, "tiles": 1, "quadratic": 3}
+"""The payoff critic's codings: the ASN's X, or its own of the positions."""
+_CRITICS = {"ace": 1, "payoff": 2}
 """The encoders of the float step (the box table's float form is numpy's)."""
 _MAX_JOINTS = 8
 _ARRAYS = ("pos", "vel", "w", "x", "s", "y", "p", "pold", "r", "goal", "c", "std", "stepsize")
-_LEARNED = ("hw", "hx", "hs", "hy", "critic_v", "critic_xbar")
+_LEARNED = ("hw", "hx", "hs", "hy", "critic_v", "critic_xbar", "trace_e", "trace_he")
 _RECORDED = ("position", "payoff", "reinforcement", "distance2")
 
 
@@ -59,8 +62,9 @@ def covers(config: Config) -> bool:
     """Whether the compiled step runs `config` (else the numpy lane does): the ramps,
     boxes, tiles or (fixed) the box table, with or without goal inputs, any actuator,
     any number of joints, fixed or float, evaluated every step, every K or at the goal,
-    with or without the hidden layer, the obstacle and BSA83's ACE; every other option
-    at its 1982 value (no traces, payoff critic, delay or independent noise)."""
+    with or without the hidden layer, the obstacle, the traces and either critic (BSA83's
+    ACE, or the payoff critic on X or its own coding); every other option at its 1982
+    value (no delay, no independent noise)."""
     chosen = config.to_dict()
     encoders = _FLOAT_ENCODERS if config.arithmetic == "float" else _ENCODERS
     return (
@@ -108,7 +112,10 @@ def _shapes(config: Config, k: int) -> dict[str, tuple[int, ...]]:
     rows = {"w": (joints, outputs, k), "x": (outputs, k), "hw": (hidden, inputs, k)}
     rows.update({name: (joints, k) for name in ("pos", "vel", "s", "y", "goal")})
     rows.update({name: (hidden, k) for name in ("hs", "hy")})
-    rows.update({name: (inputs, k) for name in ("hx", "critic_v", "critic_xbar")})
+    rows.update({name: (config.critic_inputs, k) for name in ("critic_v", "critic_xbar")})
+    rows["hx"] = (inputs, k)
+    rows["trace_e"] = (joints, outputs, k)
+    rows["trace_he"] = (hidden, inputs, k)
     return rows
 
 
@@ -126,22 +133,41 @@ def _lane_addresses(lane, k: int) -> list[int]:
             cells_compiled.address(array, np.int16 if cells else kind, shapes.get(name, (k,)))
         )
     found.append(cells_compiled.address(lane.rnd, np.int64, (k,)))
+    used = _used(config)
     for name in _LEARNED:
-        used = config.critic if name.startswith("critic") else config.hidden
-        found.append(cells_compiled.address(getattr(lane, name), kind, shapes[name]) if used else 0)
+        found.append(
+            cells_compiled.address(getattr(lane, name), kind, shapes[name]) if used[name] else 0
+        )
     return found
+
+
+def _used(config: Config) -> dict[str, bool]:
+    """Which of the hidden layer's, the critic's and the traces' arrays `config` has."""
+    hidden, traced = bool(config.hidden), bool(config.trace)
+    used = {name: hidden for name in ("hw", "hx", "hs", "hy")}
+    used.update(critic_v=config.critic, critic_xbar=config.critic)
+    used.update(trace_e=traced, trace_he=traced and hidden)
+    return used
+
+
+_SIZES = {
+    "boxes": lambda config: (1, config.boxes),
+    "tiles": lambda config: (config.tilings, config.tiles),
+}
+"""A coarse code's tilings and tiles per tiling (boxes are one tiling)."""
 
 
 def _options(config: Config) -> tuple[int, ...]:
     """The encoder's, the hidden layer's, the obstacle's and the critic's parameters."""
-    tilings, tiles = {"boxes": (1, config.boxes), "tiles": (config.tilings, config.tiles)}.get(
-        config.encoder, (1, 1)
-    )
+    tilings, tiles = _SIZES.get(config.encoder, lambda c: (1, 1))(config)
+    coding_tilings, coding_tiles = _SIZES.get(config.critic_encoder, lambda c: (1, 1))(config)
     box = [bound for pair in config.obstacle or () for bound in pair]
+    critic = _CRITICS[config.critic_kind] if config.critic else 0
     return (
         *(_ENCODERS[config.encoder], config.position_inputs, tilings, tiles, config.hidden),
-        *(int(config.obstacle is not None), int(config.critic), config.beta, config.gamma),
-        config.critic_trace,
+        *(int(config.obstacle is not None), critic, config.beta, config.gamma),
+        *(config.critic_trace, _CODINGS[config.critic_encoder], coding_tilings, coding_tiles),
+        *(config.critic_inputs, config.trace),
         *box,
         *[0] * (2 * _MAX_JOINTS - len(box)),
     )
