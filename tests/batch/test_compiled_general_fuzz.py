@@ -39,3 +39,45 @@ OPTIONS = st.fixed_dictionaries(
 def test_hypothesis_configurations(options, n, chunk, steps, every, spread, nsteps, seed):
     make = batch_maker(options, n, seed, chunk=chunk, spread=spread, nsteps=nsteps)
     assert_equal(make, steps, every=every, calls=2)
+
+
+def _learned_config(draw) -> dict:
+    """The layers', critics' and coarse codes' options, as Config accepts them together."""
+    options = draw(OPTIONS)
+    joints = options["joints"] = draw(st.integers(1, 4))
+    options["encoder"] = draw(st.sampled_from(["ramps", "boxes", "tiles"]))
+    options["boxes"], options["tilings"] = draw(st.integers(1, 12)), draw(st.integers(1, 4))
+    options["tiles"] = draw(st.integers(1, 6))
+    options["hidden"] = draw(st.sampled_from([0, 0, 1, 3, 8]))
+    options["trace"] = draw(st.sampled_from([0, 0, 1, 50, 99]))
+    if draw(st.booleans()):
+        lo = draw(st.lists(st.integers(-60, 60), min_size=joints, max_size=joints))
+        options["obstacle"] = [(a, a + draw(st.integers(0, 40))) for a in lo]
+    kind = draw(st.sampled_from([None, "ace", "payoff"]))
+    if kind is not None:
+        options.update(critic=True, critic_kind=kind, beta=draw(st.integers(0, 100)))
+        options.update(gamma=draw(st.integers(0, 100)), critic_trace=draw(st.integers(0, 99)))
+    if kind == "payoff":
+        options["evaluation"] = draw(st.sampled_from(["every-step", "every"]))
+        codings = ["inputs", "boxes", "tiles", "quadratic"]
+        options["critic_encoder"] = draw(st.sampled_from(codings))
+    return options
+
+
+@built
+@settings(max_examples=40, deadline=None)
+@given(
+    data=st.data(),
+    n=st.integers(1, 300),
+    chunk=st.integers(1, 400),
+    steps=st.integers(-1, 16),
+    every=st.integers(0, 5),
+    spread=st.sampled_from([30, 120, 32767]),
+    seed=st.integers(0, 2**32 - 1),
+)
+def test_hypothesis_learned_configurations(data, n, chunk, steps, every, spread, seed):
+    """The obstacle, the hidden layer, the traces, both critics and the coarse codes
+    together, as hypothesis draws them; the compiled step covers every one."""
+    options = data.draw(st.composite(lambda draw: _learned_config(draw))())
+    make = batch_maker(options, n, seed, chunk=chunk, spread=spread)
+    assert_equal(make, steps, every=every, calls=2)
