@@ -1,7 +1,7 @@
 """The compiled general step against the numpy general lanes, as ratios measured side by side.
 
 Run: python benchmarks/bench_compiled_general.py [--rounds 3] [--n 1024] [--steps 400]
-         [--options NAME,...] [--experiments actuator,goal,arithmetic,critic]
+         [--options NAME,...] [--experiments actuator,goal,...,layers-quick]
          [--no-options] [--before TREE]
 
 Every measurement runs in a fresh process, the kinds in turn within a round
@@ -10,7 +10,8 @@ falls on each alike), and is CPU time, which load inflates less than wall.
 
 Options: for each configuration of :data:`OPTIONS` (each covered by
 :func:`asn.batch.compiled.covers`), N machines (RND 0..N-1 from 10 10 10,
-C 100, STD 200) stepped --steps times through Batch.steps, as
+C 100, STD 200; :data:`SIZES` where other) stepped --steps times through
+Batch.steps, as
 
 - compiled: the package's build (asn.batch._general, the widest instruction
   set this CPU has, as ``asn.batch.general_engine()`` says);
@@ -23,7 +24,9 @@ numpy and baseline / numpy per round (min/median/max).
 
 Experiments: each named experiment's default run (``asn experiment NAME
 --workers 1 --no-progress``, one process, so that the CPU time is the whole
-run's), this tree against the tree --before names (its src/ on PYTHONPATH:
+run's; ``layers-quick`` is ``asn.experiments.layers.run(8, episodes=4,
+control_episodes=40, workers=1)``, its JSON document its page), this tree
+against the tree --before names (its src/ on PYTHONPATH:
 the source before the general lanes were compiled, with its own build), or
 without --before against this tree under ``ASN_ENGINE=numpy`` (which sends
 the 1982 lane to numpy too), alternating: CPU seconds min/median/max and
@@ -47,6 +50,11 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 SRC = HERE.parent / "src"
 KINDS = ("compiled", "baseline", "numpy")
+WALL = ((15, 25), (-40, 40), (-40, 40))
+DETOUR = {"obstacle": WALL, "hidden": 8, "evaluation": "goal", "goal_radius": 5, "step_cost": 1}
+DETOUR.update(critic=True, gamma=99)
+PAYOFF = {"evaluation": "every", "critic": True, "critic_kind": "payoff"}
+PAYOFF.update(critic_encoder="quadratic")
 PYTHON_ENV = {"compiled": {}, "baseline": {"ASN_ISA": "baseline"}, "numpy": {"ASN_ENGINE": "numpy"}}
 OPTIONS = {
     "fixed goal_inputs": {"goal_inputs": True},
@@ -61,8 +69,35 @@ OPTIONS = {
     "float acceleration": {"arithmetic": "float", "actuator": "acceleration"},
     "float variable": {"arithmetic": "float", "actuator": "variable"},
     "float goal": {"arithmetic": "float", "evaluation": "goal"},
+    "fixed obstacle": {"obstacle": WALL},
+    "fixed hidden 8": {"hidden": 8},
+    "fixed ACE": {"critic": True},
+    "fixed traces": {"trace": 60, "evaluation": "every"},
+    "fixed payoff quadratic": PAYOFF,
+    "fixed boxes": {"encoder": "boxes"},
+    "fixed tiles": {"encoder": "tiles"},
+    "fixed detour H=8 ACE": DETOUR,
+    "fixed box-table ACE": {**DETOUR, "hidden": 0, "encoder": "box-table"},
+    "float obstacle": {"arithmetic": "float", "obstacle": WALL},
+    "float hidden 8": {"arithmetic": "float", "hidden": 8},
+    "float ACE": {"arithmetic": "float", "critic": True},
+    "float traces": {"arithmetic": "float", "trace": 60, "evaluation": "every"},
+    "float payoff quadratic": {**PAYOFF, "arithmetic": "float"},
+    "float tiles": {"arithmetic": "float", "encoder": "tiles"},
+    "float detour H=8 ACE": {**DETOUR, "arithmetic": "float"},
 }
-EXPERIMENTS = ("actuator", "goal", "arithmetic", "critic")
+SIZES = {"fixed box-table ACE": (2, 4000)}
+"""(machines, steps) where not --n and --steps: the box table runs on the layers
+control's two states (10,650 inputs a machine)."""
+EXPERIMENTS = ("actuator", "goal", "arithmetic", "critic", "representation", "layers-quick")
+COMMANDS = {
+    "layers-quick": [
+        "-c",
+        "import json; from asn.experiments import layers; print(json.dumps(layers.run(8, "
+        "episodes=4, control_episodes=40, workers=1), sort_keys=True, default=str))",
+    ]
+}
+"""The runs that are no `asn experiment NAME` (their JSON document is their page)."""
 
 
 # -- one measurement, in its own process -------------------------------------------
@@ -116,14 +151,17 @@ def bench_options(rounds: int, n: int, steps: int, names) -> None:
         for name in names:
             rates: dict[str, list[float]] = {k: [] for k in KINDS}
             files = []
+            machines, count = SIZES.get(name, (n, steps))
             for r in range(rounds):
                 order = KINDS[r % len(KINDS) :] + KINDS[: r % len(KINDS)]
                 for kind in order:
-                    seconds, out = measure(kind, name, n, steps, folder)
-                    rates[kind].append(n * steps / seconds / 1e6)
+                    seconds, out = measure(kind, name, machines, count, folder)
+                    rates[kind].append(machines * count / seconds / 1e6)
                     files.append(out)
             if not _same_states(files):
                 raise SystemExit(f"{name}: the kinds' final states differ")
+            if (machines, count) != (n, steps):
+                print(f"{name}: N = {machines}, {count} steps")
             for kind in KINDS:
                 ratio = ""
                 if kind != "numpy":
@@ -139,6 +177,8 @@ def run_experiment(env: dict, name: str) -> tuple[float, str]:
     """(CPU seconds of the child, its page) of `asn experiment NAME` on one process."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     command = [sys.executable, "-m", "asn", "experiment", name, "--workers", "1", "--no-progress"]
+    if name in COMMANDS:
+        command = [sys.executable, *COMMANDS[name]]
     result = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)

@@ -15,10 +15,12 @@ was built with a C compiler; :func:`step_engine` says what steps it:
 ``"c/avx512"``, ``"c/avx2"``, ``"c/baseline"`` or ``"numpy"`` (the
 environment's ``ASN_ENGINE=numpy`` forces numpy, ``ASN_ISA=baseline`` the
 plainest instruction set). The general lanes run compiled too for the
-configurations :func:`asn.batch.compiled.covers` accepts (the ramps, goal
-inputs, the four actuators, the evaluation every step, every K or at the
-goal, fixed or float); :func:`general_engine` says what steps those, under
-the same two variables; every other configuration runs in numpy.
+configurations :func:`asn.batch.compiled.covers` accepts (every encoder,
+actuator and goal input, the evaluation every step, every K or at the goal,
+the obstacle, the hidden layer, the traces and both critics, fixed or float;
+not the delayed R, independent noise or the box table in float);
+:func:`general_engine` says what steps those, under the same two variables;
+every other configuration runs in numpy.
 
 >>> from asn.batch import Batch
 >>> Batch([45974]).rnd.tolist(), Batch([1], joints=2).engine.__name__

@@ -2,21 +2,27 @@
    for a chunk of machines, k steps a call.  A CPython extension.
 
    Ports, for the configurations asn.batch.compiled.covers accepts, SENSE
-   (block 313: the ramps of the position, of the goal with goal inputs, of
-   the velocity with the velocity actuators, CLAMPed), CALC-ACT and CELLNC
-   (block 305) with GAUSS and RANDOM (block 303), ACT in the four actuator
-   modes and EVAL (block 313), REINF with the evaluation schedules every
-   step, every K and at the goal, UPDATE-WS (block 306), TRACES (block 308)
-   and what STEPS records; the same arithmetic as asn.batch.general's numpy
-   words, in fixed point (16-bit cells that wrap at every + - *, star-slash
-   toward zero) or in float64 (IEEE double, the numpy lane's operations in
-   its order; built with -ffp-contract=off, so no fused multiply-add).  The
-   tests hold the two lanes equal, array for array.
+   (block 313: the ramps, boxes, tiles or the box table of the position, of
+   the goal with goal inputs, the ramps of the velocity with the velocity
+   actuators, CLAMPed), CALC-ACT and CELLNC (block 305) with GAUSS and
+   RANDOM (block 303), of the hidden layer first where there is one
+   (asn.core.layers), ACT in the four actuator modes, the obstacle and EVAL
+   (block 313), REINF with the evaluation schedules every step, every K and
+   at the goal and the critics (BSA83's ACE; the payoff critic on X or its
+   own coding), UPDATE-WS (block 306) or its eligibility traces, TRACES
+   (block 308) and what STEPS records; the same arithmetic as
+   asn.batch.general's and asn.batch.evaluation's numpy words, in fixed
+   point (16-bit cells that wrap at every + - *, star-slash toward zero) or
+   in float64 (IEEE double, the numpy lane's operations in its order; built
+   with -ffp-contract=off, so no fused multiply-add).  The tests hold the
+   two lanes equal, array for array.
 
    Structure of arrays, machines innermost: the chunk's own rows (stride k)
    are stepped a block of BLOCK machines at a time, every step of the call
    before the next block, each word a loop over the block's machines (so it
-   vectorises).  The same body is compiled for several instruction sets
+   vectorises).  In fixed point a coarse code's X is kept as the list of
+   rows that may be non-zero (the sums and UPDATE-WS skip the zeros, whose
+   terms are 0).  The same body is compiled for several instruction sets
    (GCC/Clang target attributes; one plain build elsewhere), chosen by name
    at run time as asn.cells._step1982's is.  Built by the package's build
    (setup.py, an optional extension: without a C compiler the numpy lanes

@@ -2,15 +2,19 @@
 
 Ports STEPS' loop body (block 317) of :mod:`asn.batch.general`'s fixed and
 float lanes for the configurations :func:`covers` accepts: SENSE (block
-313) by the ramps, with goal inputs and the velocity's ramps; CALC-ACT and
-CELLNC (block 305) with GAUSS (block 303); ACT in the four actuator modes
-and EVAL (block 313); REINF with the evaluation every step, every K or at
-the goal, UPDATE-WS (block 306); TRACES (block 308) and what STEPS records,
+313) by the ramps, boxes, tiles or (fixed) the box table, with goal inputs
+and the velocity's ramps; CALC-ACT and CELLNC (block 305) with GAUSS (block
+303), of the hidden layer too (:mod:`asn.core.layers`); ACT in the four
+actuator modes, the obstacle and EVAL (block 313); REINF with the evaluation
+every step, every K or at the goal and either critic (BSA83's ACE, the
+payoff critic on X or its own coding), UPDATE-WS (block 306) or its traces
+(:mod:`asn.batch.evaluation`); TRACES (block 308) and what STEPS records,
 k steps of a chunk of machines in one call. ``_general.c`` beside this file
 is the numpy lanes' arithmetic, cell for cell in fixed point and operation
 for operation in float64 (the tests hold the two equal on every array and
 recording); the numpy lanes stay the reference, and run every other
-configuration.
+configuration (the delayed R, independent noise streams, the box table in
+float).
 
 Built as :mod:`asn.cells.compiled`'s step is (``setup.py``, optional, -O3,
 never for the build machine's CPU), with its loop for several instruction

@@ -9,11 +9,12 @@ a call of its array word in :mod:`asn.batch.arrays`. :func:`asn.batch.batch.engi
 picks the lane: the 1982 lane (:mod:`asn.batch.lane1982`) for the listing's
 configuration, one of these for every other.
 
-Where the package was built with a C compiler, :class:`FixedLane` and
-:class:`FloatLane` hand a chunk whose configuration
-:func:`asn.batch.compiled.covers` accepts (the ramps, goal inputs, the four
-actuators, the evaluation every step, every K or at the goal) to the
-compiled step (:mod:`asn.batch.compiled`: the same words fused into one C
+Where the package was built with a C compiler, every lane hands a chunk
+whose configuration :func:`asn.batch.compiled.covers` accepts (the ramps,
+boxes, tiles and the box table, goal inputs, the four actuators, the
+evaluation every step, every K or at the goal, the obstacle, the hidden
+layer, the traces and both critics) to the compiled step
+(:mod:`asn.batch.compiled`: the same words fused into one C
 loop, k steps a call, held equal to these by tests); every other
 configuration, and ``ASN_ENGINE=numpy``, runs the numpy words below (each
 lane's ``run_numpy``), which stay the reference;
