@@ -321,6 +321,8 @@ LEARNED = [
     {"encoder": "tiles", "tilings": 3, "tiles": 4, "goal_inputs": True, "actuator": "velocity"},
     {"encoder": "tiles", "critic": True, "hidden": 2},
     {"encoder": "box-table", "joints": 2, "critic": True},
+    {"encoder": "boxes", "boxes": 200, "critic": True},  # listed rows: 3 of 600
+    {"encoder": "tiles", "tilings": 2, "tiles": 200, "goal_inputs": True, "actuator": "velocity"},
     {"encoder": "box-table", "obstacle": WALL, "evaluation": "goal", "goal_radius": 5},
     {"trace": 60},
     {"trace": 1, "hidden": 4, "actuator": "velocity"},

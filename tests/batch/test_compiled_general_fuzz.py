@@ -46,8 +46,9 @@ def _learned_config(draw) -> dict:
     options = draw(OPTIONS)
     joints = options["joints"] = draw(st.integers(1, 4))
     options["encoder"] = draw(st.sampled_from(["ramps", "boxes", "tiles"]))
-    options["boxes"], options["tilings"] = draw(st.integers(1, 12)), draw(st.integers(1, 4))
-    options["tiles"] = draw(st.integers(1, 6))
+    options["boxes"] = draw(st.sampled_from([1, 2, 5, 12, 150, 200]))  # 150 up: listed rows
+    options["tilings"] = draw(st.integers(1, 4))
+    options["tiles"] = draw(st.sampled_from([1, 3, 6, 200]))
     options["hidden"] = draw(st.sampled_from([0, 0, 1, 3, 8]))
     options["trace"] = draw(st.sampled_from([0, 0, 1, 50, 99]))
     if draw(st.booleans()):

@@ -20,9 +20,9 @@
    Structure of arrays, machines innermost: the chunk's own rows (stride k)
    are stepped a block of BLOCK machines at a time, every step of the call
    before the next block, each word a loop over the block's machines (so it
-   vectorises).  In fixed point a coarse code's X is kept as the list of
-   rows that may be non-zero (the sums and UPDATE-WS skip the zeros, whose
-   terms are 0).  The same body is compiled for several instruction sets
+   vectorises).  In fixed point a coarse code with many inputs (the box
+   table) keeps its X as the list of rows that may be non-zero too (the
+   sums and UPDATE-WS skip the zeros, whose terms are 0).  The same body is compiled for several instruction sets
    (GCC/Clang target attributes; one plain build elsewhere), chosen by name
    at run time as asn.cells._step1982's is.  Built by the package's build
    (setup.py, an optional extension: without a C compiler the numpy lanes
@@ -139,17 +139,22 @@ static INLINE cell clip_cell(cell v, cell lo, cell hi)
     return t > hi ? hi : t;
 }
 
-static INLINE int64_t clip_int(int64_t v, int64_t lo, int64_t hi)
+static INLINE int32_t clip_int(int32_t v, int32_t lo, int32_t hi)
 {
-    int64_t t = v < lo ? lo : v;
+    int32_t t = v < lo ? lo : v;
     return t > hi ? hi : t;
 }
 
-/* Python's // on integers: the quotient floored (d > 0). */
-static INLINE int64_t floor_div(int64_t a, int64_t d)
+/* Python's a // d for the coarse codes' |a| < 2^31 and 0 < d <= 20,000, by
+   a float64 quotient (it vectorises, as an integer division does not): the
+   quotient, under 2^22 in size, is correctly rounded, and where it is no
+   integer it is at least 1/d from one, far more than a float64 step there,
+   so its floor is the integer quotient's. */
+static INLINE int32_t floor_div(int32_t a, double d)
 {
-    int64_t q = a / d;
-    return (a % d != 0 && a < 0) ? q - 1 : q;
+    double q = (double)a / d;
+    int32_t t = (int32_t)q; /* toward zero */
+    return t - ((double)t > q);
 }
 
 /* DIST (eight `100 CHOOSE`, each after a RANDOM), RND moved. */
@@ -233,12 +238,15 @@ static INLINE void fixed_code(const params_t *pr, code_t code, scratch_t *restri
     } else if (code.encoder == TILES) {
         int64_t T = code.tilings, n = code.tiles;
         cell on = (cell)(ON / T);
+        int32_t wide = (int32_t)(n * T), last = (int32_t)(n - 1);
+        double span = (double)(2 * RANGE * T);
         for (int64_t i = 0; i < J; i++) {
             const cell *restrict p = ROW(cell, from, i);
             for (int64_t t = 0; t < T; t++) {
+                int32_t shift = (int32_t)(2 * RANGE * t);
                 for (int m = 0; m < len; m++) {
-                    int64_t at = ((int64_t)p[m] + RANGE) * (n * T) - 2 * RANGE * t;
-                    index[m] = (int32_t)clip_int(floor_div(at, 2 * RANGE * T), 0, n - 1);
+                    int32_t at = ((int32_t)p[m] + RANGE) * wide - shift;
+                    index[m] = clip_int(floor_div(at, span), 0, last);
                 }
                 for (int64_t slot = 0; slot < n; slot++) {
                     cell *restrict x = VROW(cell, to, row0 + (i * T + t) * n + slot);
@@ -251,8 +259,8 @@ static INLINE void fixed_code(const params_t *pr, code_t code, scratch_t *restri
         for (int64_t i = 0; i < J; i++) {
             const cell *restrict p = ROW(cell, from, i);
             for (int m = 0; m < len; m++) {
-                int64_t b = floor_div((int64_t)p[m] + RANGE + TABLE_BOX / 2, TABLE_BOX);
-                index[m] = index[m] * TABLE_SIDE + (int32_t)clip_int(b, 0, TABLE_SIDE - 1);
+                int32_t b = floor_div((int32_t)p[m] + RANGE + TABLE_BOX / 2, (double)TABLE_BOX);
+                index[m] = index[m] * TABLE_SIDE + clip_int(b, 0, TABLE_SIDE - 1);
             }
         }
         int64_t rows = table_rows(J);
@@ -308,13 +316,16 @@ static INLINE int64_t fixed_list_part(const params_t *pr, scratch_t *restrict sc
     if (pr->encoder == TILES) {
         int64_t T = pr->tilings, n = pr->tiles;
         cell on = (cell)(ON / T);
+        int32_t wide = (int32_t)(n * T), last = (int32_t)(n - 1);
+        double span = (double)(2 * RANGE * T);
         for (int64_t i = 0; i < J; i++) {
             const cell *restrict p = ROW(cell, from, i);
             for (int64_t t = 0; t < T; t++, a++) {
                 int64_t base = row0 + (i * T + t) * n;
+                int32_t shift = (int32_t)(2 * RANGE * t);
                 for (int m = 0; m < len; m++) {
-                    int64_t at = ((int64_t)p[m] + RANGE) * (n * T) - 2 * RANGE * t;
-                    int64_t tile = clip_int(floor_div(at, 2 * RANGE * T), 0, n - 1);
+                    int32_t at = ((int32_t)p[m] + RANGE) * wide - shift;
+                    int32_t tile = clip_int(floor_div(at, span), 0, last);
                     rows[a * BLOCK + m] = (int32_t)(base + tile);
                     vals[a * BLOCK + m] = on;
                 }
@@ -326,8 +337,8 @@ static INLINE int64_t fixed_list_part(const params_t *pr, scratch_t *restrict sc
     for (int64_t i = 0; i < J; i++) {
         const cell *restrict p = ROW(cell, from, i);
         for (int m = 0; m < len; m++) {
-            int64_t b = floor_div((int64_t)p[m] + RANGE + TABLE_BOX / 2, TABLE_BOX);
-            index[m] = index[m] * TABLE_SIDE + (int32_t)clip_int(b, 0, TABLE_SIDE - 1);
+            int32_t b = floor_div((int32_t)p[m] + RANGE + TABLE_BOX / 2, (double)TABLE_BOX);
+            index[m] = index[m] * TABLE_SIDE + clip_int(b, 0, TABLE_SIDE - 1);
         }
     }
     for (int m = 0; m < len; m++) {
@@ -1238,7 +1249,9 @@ static PyObject *py_run(PyObject *self, PyObject *args)
     scratch_t *sc = PyMem_RawMalloc(sizeof *sc);
     if (!sc) return PyErr_NoMemory();
     sc->width = pr.k < BLOCK ? pr.k : BLOCK;
-    sc->sparse = !is_float && pr.encoder != RAMPS;
+    /* a coarse code's list where its rows are few beside X's (the box table's
+       one of 10,650): else the dense loops, which vectorise, are faster */
+    sc->sparse = !is_float && pr.encoder != RAMPS && listed_rows(&pr) * 32 < pr.inputs;
     sc->count = sc->sparse ? listed_rows(&pr) : 0;
     size_t listed = (size_t)sc->count * BLOCK;
     int dense_next = (pr.critic == ACE && !sc->sparse) || pr.critic == PAYOFF;
