@@ -9,11 +9,12 @@ a call of its array word in :mod:`asn.batch.arrays`. :func:`asn.batch.batch.engi
 picks the lane: the 1982 lane (:mod:`asn.batch.lane1982`) for the listing's
 configuration, one of these for every other.
 
-Where the package was built with a C compiler, :class:`FixedLane` and
-:class:`FloatLane` hand a chunk whose configuration
-:func:`asn.batch.compiled.covers` accepts (the ramps, goal inputs, the four
-actuators, the evaluation every step, every K or at the goal) to the
-compiled step (:mod:`asn.batch.compiled`: the same words fused into one C
+Where the package was built with a C compiler, every lane hands a chunk
+whose configuration :func:`asn.batch.compiled.covers` accepts (the ramps,
+boxes, tiles and the box table, goal inputs, the four actuators, the
+evaluation every step, every K or at the goal, the obstacle, the hidden
+layer, the traces and both critics) to the compiled step
+(:mod:`asn.batch.compiled`: the same words fused into one C
 loop, k steps a call, held equal to these by tests); every other
 configuration, and ``ASN_ENGINE=numpy``, runs the numpy words below (each
 lane's ``run_numpy``), which stay the reference;
@@ -78,7 +79,7 @@ def __getattr__(name: str):
 class FixedLane(arrays.LaneArrays):
     """Up to CHUNK machines of a fixed-arithmetic batch, contiguous, with scratch."""
 
-    compiled = False  # stepped by asn.batch.compiled (a HiddenLane never is)
+    compiled = False  # stepped by asn.batch.compiled
     prepared = False  # the numpy words' scratch made (a HiddenLane makes its own)
 
     def __init__(self, b: Batch, lo: int, hi: int):
@@ -324,6 +325,7 @@ class HiddenLane(FixedLane):
         self.gaussian = arrays.Gauss(self.std)
         self.update_hidden = arrays.UpdateWS(self.c, self.hw.shape)
         self.update = arrays.UpdateWS(self.c, self.w.shape)
+        self.compiled = _runs_compiled(self.config)
 
     def store(self, b: Batch, lo: int, hi: int) -> None:
         cells = ("pos", "vel", "w", "x", "s", "rnd", "p", "pold", "r")
