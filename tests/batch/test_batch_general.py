@@ -23,6 +23,7 @@ from asn.batch import Batch
 from asn.batch.arrays import cell_gauss_table, dist_table
 from asn.batch.lane1982 import Lane1982
 from asn.core.fixedpoint import Random
+from support.compiled_general import batch_maker
 from support.general_lanes import (
     assert_same,
     batch,
@@ -180,6 +181,23 @@ def test_recording_matches_the_machines_step_by_step():
             assert out["payoff"][row, k] == m.p and out["reinforcement"][row, k] == m.r
             error = np.array(m.last_position) - np.array(m.goal)
             assert out["distance2"][row, k] == float((error * error).sum())
+
+
+@pytest.mark.parametrize("n", [1, 2, 5])
+def test_the_float_distance_is_recorded_joint_by_joint_at_any_number_of_machines(n):
+    """8 float joints: distance2 = e0^2 + e1^2 + ... left to right, to the bit, for a
+    machine alone in its chunk as for one among others (numpy's sum over a lone
+    machine's 8 joints pairs them, and differs in the last bit here)."""
+    options = {"joints": 8, "arithmetic": "float", "actuator": "variable", "max_step": 1}
+    b = batch_maker(options, n, 1, chunk=1, spread=30)()
+    goal = b.array("goal").T.astype(float)
+    out = b.steps(3, every=1, record=("position", "distance2"))
+    for row in range(3):
+        for k in range(n):
+            total = 0.0
+            for p, g in zip(out["position"][row, k].tolist(), goal[k].tolist(), strict=True):
+                total += (p - g) * (p - g)
+            assert out["distance2"][row, k] == total, (row, k)
 
 
 def test_recording_refuses_unknown_names_and_negative_every():

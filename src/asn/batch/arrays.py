@@ -531,7 +531,9 @@ def recording(
 
 def record_row(lane, out, row: int, lo: int, hi: int) -> None:
     """Row `row` of the recording, for a lane's machines lo..hi: its pos, p, r
-    and the squared distance (exact in float64: cells square below 2**53)."""
+    and the squared distance (exact in float64 for cells, which square below
+    2**53; for float positions summed joint by joint, left to right, at any
+    number of machines: numpy's sum over one machine's joints would pair them)."""
     for name, array in out.items():
         if name == "position":
             array[row, lo:hi] = lane.pos.T
@@ -541,4 +543,8 @@ def record_row(lane, out, row: int, lo: int, hi: int) -> None:
             array[row, lo:hi] = lane.r
         else:
             error = lane.pos.astype(np.float64) - lane.goal
-            array[row, lo:hi] = (error * error).sum(axis=0)
+            square = error * error
+            total = square[0].copy()
+            for joint in square[1:]:
+                total += joint
+            array[row, lo:hi] = total
