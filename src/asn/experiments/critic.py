@@ -322,6 +322,8 @@ def _interval(pair, width: int = 15) -> str:
 
     >>> [_interval(pair, 14) for pair in ((6.3, 9.7), (166.3, 169.7), (1166.3, 1169.7))]
     ['    [6.3, 9.7]', '    [166, 170]', '  [1166, 1170]']
+    >>> [_interval(pair, 16) for pair in ((1.0, 999.4), (999.6, 1000.0))]
+    ['    [1.0, 999.4]', '    [1000, 1000]']
     """
     low, high = pair
     text = f"[{low:.1f}, {high:.1f}]"
