@@ -60,19 +60,25 @@ def test_sizes_and_chunk_edges(n, chunk, arithmetic):
     assert_equal(batch_maker(options, n, seed=n + chunk, chunk=chunk), 13, every=2, calls=2)
 
 
+def _frozen_maker(options, seed: int, learn: int, start):
+    """make() for 200 machines of `options` frozen after `learn` steps: C 0 STD 0, at `start`."""
+
+    def make():
+        b = batch_maker(options, 200, seed=seed)()
+        b.steps(learn)
+        b.c, b.std = 0, 0
+        b.move_to(start)
+        return b
+
+    return make
+
+
 @built
 @pytest.mark.parametrize("arithmetic", ARITHMETICS)
 @pytest.mark.parametrize("actuator", ACTUATORS)
 def test_the_frozen_runs_c_0_std_0(actuator, arithmetic):
     options = {"actuator": actuator, "arithmetic": arithmetic, "goal_inputs": True}
-
-    def make():
-        b = batch_maker(options, 200, seed=9)()
-        b.steps(50)
-        b.c, b.std = 0, 0
-        b.move_to((-20, 17, 5))
-        return b
-
+    make = _frozen_maker(options, seed=9, learn=50, start=(-20, 17, 5))
     want = assert_equal(make, 30, every=1, record=("position", "payoff"))
     assert len({tuple(p) for p in want.position.tolist()}) > 1
 
@@ -387,14 +393,7 @@ def test_the_learned_options_at_sizes_and_chunk_edges(n, chunk, arithmetic):
 def test_the_learned_options_frozen_c_0_std_0(options, arithmetic):
     """The layers experiment's frozen runs: C 0 STD 0 after learning, from one start."""
     options = {**options, "arithmetic": arithmetic}
-
-    def make():
-        b = batch_maker(options, 200, seed=4)()
-        b.steps(60)
-        b.c, b.std = 0, 0
-        b.move_to((60, 0, 0))
-        return b
-
+    make = _frozen_maker(options, seed=4, learn=60, start=(60, 0, 0))
     want = assert_equal(make, 40, every=1, record=("position", "distance2"))
     assert len({tuple(p) for p in want.position.tolist()}) > 1
 

@@ -104,39 +104,31 @@ def test_in_arithmetics_gives_the_float_ones_the_noise():
     ]
 
 
-def test_the_actuator_experiment_takes_it_and_says_so_under_its_table(monkeypatch, capsys):
-    from asn.experiments import actuator
-
-    monkeypatch.setattr(actuator, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
-    monkeypatch.setattr(actuator, "CURVE_EVERY", 10)
-    argv = ["actuator", "--rnds", "45974,1,2", "--arithmetic", "both"]
-    listing = _json(argv, capsys)
-    streams = _json([*argv, "--noise", "independent"], capsys)
-    assert (listing["noise"], streams["noise"]) == ("lcg", "independent")
-    pairs = [(a, b) for a, b in zip(listing["rows"], streams["rows"], strict=True)]
-    assert all(a == b for a, b in pairs if a["arithmetic"] == "fixed")
-    assert any(a != b for a, b in pairs if a["arithmetic"] == "float")
-    said = "float's noise: a stream per run (--noise independent)"
-    assert said in actuator.format_table(streams)
-    assert said not in actuator.format_table(listing)
+SAID = "float's noise: a stream per run (--noise independent)"
 
 
-def test_the_critic_experiment_takes_it_and_says_so_under_its_table(monkeypatch, capsys):
-    from asn.experiments import critic
-
-    monkeypatch.setattr(critic, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
-    monkeypatch.setattr(critic, "CURVE_EVERY", 10)
-    argv = ["critic", "--rnds", "45974,1,2", "--arithmetic", "both"]
+@pytest.mark.parametrize(
+    "name, rnds, changed",
+    [
+        ("actuator", "45974,1,2", any),
+        ("critic", "45974,1,2", any),
+        ("representation", "45974,1,2,3", all),  # every float row: 4 states, 16 goals
+    ],
+)
+def test_the_command_takes_it_and_says_so_under_its_table(name, rnds, changed, monkeypatch, capsys):
+    library = importlib.import_module(f"asn.experiments.{name}")
+    monkeypatch.setattr(library, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
+    monkeypatch.setattr(library, "CURVE_EVERY", 10)
+    argv = [name, "--rnds", rnds, "--arithmetic", "both"]
     listing = _json(argv, capsys)
     streams = _json([*argv, "--noise", "independent"], capsys)
     assert (listing["noise"], streams["noise"]) == ("lcg", "independent")
     pairs = list(zip(listing["rows"], streams["rows"], strict=True))
     assert all(a == b for a, b in pairs if a["arithmetic"] == "fixed")
-    assert any(a != b for a, b in pairs if a["arithmetic"] == "float")
-    said = "float's noise: a stream per run (--noise independent)"
-    table = critic.format_table(streams)
-    assert said in table and table.endswith("\n") and f"\n{said}" in table
-    assert said not in critic.format_table(listing)
+    assert changed(a != b for a, b in pairs if a["arithmetic"] == "float")
+    table = library.format_table(streams)
+    assert table.endswith("\n") and table.splitlines()[-1].startswith(SAID)
+    assert SAID not in library.format_table(listing)
 
 
 def test_the_goal_experiment_takes_it_for_its_networks_and_its_rewarded_share():
@@ -152,8 +144,7 @@ def test_the_goal_experiment_takes_it_for_its_networks_and_its_rewarded_share():
     shares = [{r["arithmetic"]: r for r in d["goal_only"]["rows"]} for d in (listing, streams)]
     assert shares[0]["fixed"] == shares[1]["fixed"]
     assert shares[0]["float"] != shares[1]["float"]
-    said = "float's noise: a stream per run (--noise independent)"
-    assert said in goal.format_table(streams) and said not in goal.format_table(listing)
+    assert SAID in goal.format_table(streams) and SAID not in goal.format_table(listing)
 
 
 def test_the_rewarded_share_draws_the_noise_it_is_given():
@@ -173,21 +164,3 @@ def test_the_rewarded_share_draws_the_noise_it_is_given():
     )
     with pytest.raises(ValueError, match="noise"):
         rewarded.run_rewarded(states, "float", session, noise="white")
-
-
-def test_the_representation_experiment_takes_it_and_says_so_under_its_table(monkeypatch, capsys):
-    from asn.experiments import representation
-
-    monkeypatch.setattr(representation, "SESSION", Session(learn_steps=(10, 20), frozen_steps=8))
-    monkeypatch.setattr(representation, "CURVE_EVERY", 10)
-    argv = ["representation", "--rnds", "45974,1,2,3", "--arithmetic", "both"]
-    listing = _json(argv, capsys)
-    streams = _json([*argv, "--noise", "independent"], capsys)
-    assert (listing["noise"], streams["noise"]) == ("lcg", "independent")
-    pairs = list(zip(listing["rows"], streams["rows"], strict=True))
-    assert all(a == b for a, b in pairs if a["arithmetic"] == "fixed")
-    assert all(a != b for a, b in pairs if a["arithmetic"] == "float")
-    said = "float's noise: a stream per run (--noise independent)"
-    table = representation.format_table(streams)
-    assert table.endswith("\n") and table.splitlines()[-1].startswith(said)
-    assert said not in representation.format_table(listing)

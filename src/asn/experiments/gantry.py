@@ -87,10 +87,13 @@ class Run:
         return None
 
 
-def _lagging(plant) -> bool:
-    """Whether an encoder is not at its set point (never, on the crude arm)."""
+def _lagging(plant, sensed: Sequence[int] | None = None) -> bool:
+    """Whether an encoder is not at its set point (never, on the crude arm):
+    `sensed`, the plant's SENSE just read, or a SENSE now."""
     setpoint = getattr(plant, "setpoint", None)
-    return setpoint is not None and list(plant.sense()) != list(setpoint)
+    if setpoint is None:
+        return False
+    return list(plant.sense() if sensed is None else sensed) != list(setpoint)
 
 
 def _step(m: Machine, run: Run) -> tuple[int, ...]:
@@ -195,7 +198,7 @@ class _Lockstep:
                     continue
                 position = positions[k] = tuple(plant.sense())
                 record(self.runs[k]).append(position)
-                self.runs[k].lag += list(position) != list(plant.setpoint)  # as _lagging's
+                self.runs[k].lag += _lagging(plant, position)
             lane.pos[...] = np.array(positions, dtype=np.int16).T
             lane.eval()
             lane.learn_net()
