@@ -34,7 +34,7 @@ from types import ModuleType
 import numpy as np
 
 from asn.cells import compiled as cells_compiled
-from asn.core.config import Config
+from asn.core.config import MAX_JOINTS, Config
 
 __all__ = ["available", "covers", "engine", "isa", "load", "step"]
 
@@ -52,11 +52,10 @@ _ACTUATORS = {"increment": 0, "variable": 1, "velocity": 2, "acceleration": 3}
 _EVALUATIONS = {"every-step": 0, "every": 1, "goal": 2}
 _ENCODERS = {"ramps": 0, "boxes": 1, "tiles": 1, "box-table": 2}
 _FLOAT_ENCODERS = frozenset(("ramps", "boxes", "tiles"))
+"""The encoders of the float step (the box table's float form is numpy's)."""
 _CODINGS = {"inputs": -1, "boxes": 1, "tiles": 1, "quadratic": 3}
 """The payoff critic's codings: the ASN's X, or its own of the positions."""
 _CRITICS = {"ace": 1, "payoff": 2}
-"""The encoders of the float step (the box table's float form is numpy's)."""
-_MAX_JOINTS = 8
 _ARRAYS = ("pos", "vel", "w", "x", "s", "y", "p", "pold", "r", "goal", "c", "std", "stepsize")
 _LEARNED = ("hw", "hx", "hs", "hy", "critic_v", "critic_xbar", "trace_e", "trace_he")
 _RECORDED = ("position", "payoff", "reinforcement", "distance2")
@@ -173,7 +172,7 @@ def _options(config: Config) -> tuple[int, ...]:
         *(config.critic_trace, _CODINGS[config.critic_encoder], coding_tilings, coding_tiles),
         *(config.critic_inputs, config.trace),
         *box,
-        *[0] * (2 * _MAX_JOINTS - len(box)),
+        *[0] * (2 * MAX_JOINTS - len(box)),
     )
 
 
