@@ -109,11 +109,16 @@ def test_a_wrong_token_holds_its_address_off_doubling_and_logged():
         with pytest.raises(PlantError, match="token refused"):
             connect(server.url, token="guess3")
         assert server._held_off_for("127.0.0.1") == pytest.approx(0.3, abs=0.1)
-    lines = [line for line in said if "token" in line]
-    assert lines[0].endswith("dropped (token refused; its address held off 0.3 s)")
-    assert lines[1].endswith("refused (held off 1 s after a wrong token)")
-    assert lines[2].endswith("dropped (token refused; its address held off 0.6 s)")
-    assert lines[-1].endswith("dropped (token refused; its address held off 0.3 s)")
+    # A drop is logged as its connection's thread ends, which may be after the
+    # next connection's refusal (the peer retries on the refusal it was sent), so
+    # each kind of line is read in its own order.
+    drops = [line for line in said if "dropped (token refused" in line]
+    refusals = [line for line in said if "refused (held off" in line]
+    assert drops[0].endswith("dropped (token refused; its address held off 0.3 s)")
+    assert refusals[0].endswith("refused (held off 1 s after a wrong token)")
+    assert drops[1].endswith("dropped (token refused; its address held off 0.6 s)")
+    assert drops[-1].endswith("dropped (token refused; its address held off 0.3 s)")
+    assert (len(drops), len(refusals)) == (3, 2)
 
 
 def test_a_server_without_a_token_refuses_one_nobody_asked_for():
